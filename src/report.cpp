@@ -424,7 +424,12 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
   std::string yname = fy == "min_fJ" ? "min f_J over the workspace" : "";
   if (fy != "min_fJ")  // literal underscores in gnuplot's enhanced text
     for (char ch : fy) yname += ch == '_' ? std::string("\\\\_") : std::string(1, ch);
-  const std::string pair = (fx == "A_w" ? "A_w" : fx) + " against " + (fy == "min_fJ" ? "min f_J" : fy);
+  auto literal = [](const std::string& f) {  // underscores as text in gnuplot's enhanced mode
+    std::string t;
+    for (char ch : f) t += ch == '_' ? std::string("\\_") : std::string(1, ch);
+    return t;
+  };
+  const std::string pair = (fx == "A_w" ? "A_w" : literal(fx)) + " against " + (fy == "min_fJ" ? "min f_J" : literal(fy));
   std::optional<std::size_t> knee;
   if (results.contains("front") && results.at("front").is_object()) knee = id_of(results.at("front").value("knee", json()));
   const std::string front_of = results.contains("front") && results.at("front").is_object()
@@ -495,7 +500,7 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
     f.height = 800;
     f.meta.section = "pareto";
     f.meta.data_files = {"pareto.dat"};
-    f.meta.title = zoom ? "Pareto front, zoomed on the front" : "Pareto front: " + pair;
+    f.meta.title = zoom ? "Pareto front, zoomed on the front" : "Pareto front: " + fx + " against " + fy;
     f.title = zoom ? "Pareto front (zoom): " + pair : "Pareto front: " + pair;
     f.subtitles = {"problem " + problem_name(results) + ": " + std::to_string(adm.size()) + " admissible designs of " +
                        std::to_string(rows.size()) + " evaluated",
