@@ -67,6 +67,8 @@ add_library(springopt_lib
   src/verdict.cpp
   src/datasheet.cpp
   src/report.cpp
+  src/report/front_table.cpp
+  src/report/html.cpp
   src/expect.cpp
   src/tolerance.cpp
 )

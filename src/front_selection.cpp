@@ -110,6 +110,10 @@ SelectionResult select_on_front(const SearchSpec& s, const std::vector<Evaluatio
     << (knee ? num(score[order[0]]) : "distance " + num(-score[order[0]])) << ".";
   if (r.runner_up && front.size() > 1)
     e << " Runner-up: design " << *r.runner_up << ", " << (knee ? num(score[order[1]]) : "distance " + num(-score[order[1]])) << ".";
+  if (knee && !knee_point(pts))
+    e << " The front has no knee: no design between its extremes lies beyond the plane through them "
+         "(the front is straight or bends away from the ideal point), so the largest sum is at an extreme"
+      << (r.optimal_set.size() > 1 ? ", and the extremes with that sum tie." : ".");
   r.explanation = e.str();
   return r;
 }
@@ -162,8 +166,12 @@ nlohmann::json front_json(const SearchSpec& s, const SearchOutcome& out) {
   std::vector<std::vector<double>> pts;
   for (std::size_t i : front) pts.push_back(objective_vector(s, out.evaluations[i]));
   if (!pts.empty()) {
-    const std::vector<double> ks = knee_scores(pts), cs = compromise_scores(pts);
-    j["knee"] = front[std::max_element(ks.begin(), ks.end()) - ks.begin()];
+    const std::vector<double> cs = compromise_scores(pts);
+    const std::optional<std::size_t> k = knee_point(pts);
+    j["knee"] = k ? json(front[*k]) : json();
+    if (!k)
+      j["knee_note"] = "no knee: no front design between the extremes lies beyond the plane through them in "
+                       "normalised objectives (the front is straight or bends away from the ideal point)";
     j["compromise"] = front[std::max_element(cs.begin(), cs.end()) - cs.begin()];
   } else {
     j["knee"] = nullptr;

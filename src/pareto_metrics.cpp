@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -135,6 +136,30 @@ std::vector<double> knee_scores(const std::vector<std::vector<double>>& front) {
   std::vector<double> s;
   for (const auto& p : normalise_front(front)) s.push_back(std::accumulate(p.begin(), p.end(), 0.0));
   return s;
+}
+
+std::optional<std::size_t> knee_point(const std::vector<std::vector<double>>& front) {
+  if (front.empty()) return std::nullopt;
+  const std::vector<double> score = knee_scores(front);
+  const std::vector<std::vector<double>> z = normalise_front(front);
+  double best_extreme = -std::numeric_limits<double>::infinity(), best_inner = best_extreme;
+  std::optional<std::size_t> inner;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    bool extreme = false;  // best (normalised 1) in an objective with a range
+    for (std::size_t k = 0; k < z[i].size(); ++k) {
+      bool ranged = false;
+      for (const auto& p : z) ranged = ranged || p[k] > 0.0;
+      extreme = extreme || (ranged && z[i][k] == 1.0);
+    }
+    if (extreme) {
+      best_extreme = std::max(best_extreme, score[i]);
+    } else if (score[i] > best_inner) {
+      best_inner = score[i];
+      inner = i;
+    }
+  }
+  if (!inner || !std::isfinite(best_extreme) || !(best_inner > best_extreme + 1e-12)) return std::nullopt;
+  return inner;
 }
 
 std::vector<double> compromise_scores(const std::vector<std::vector<double>>& front) {

@@ -3,6 +3,9 @@
 // HTML page references the files by relative names, so the folder is self-contained.
 #include "springopt/report.hpp"
 
+#include "report/html.hpp"
+#include "report/front_table.hpp"
+
 #include "springopt/figures.hpp"
 
 #include <algorithm>
@@ -61,19 +64,7 @@ std::string dat(double v) { return std::isfinite(v) ? fmt(v, 10) : "NaN"; }
 /// A number for people: "—" when undefined.
 std::string human(double v, int prec = 6) { return std::isfinite(v) ? fmt(v, prec) : "—"; }
 
-std::string html(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string html(const std::string& s) { return report_html::escape(s); }
 
 /// A gnuplot double-quoted string literal.
 std::string gq(const std::string& s) {
@@ -434,6 +425,8 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
   const std::string pair = (fx == "A_w" ? "A_w" : literal(fx)) + " against " + (fy == "min_fJ" ? "min f_J" : literal(fy));
   std::optional<std::size_t> knee;
   if (results.contains("front") && results.at("front").is_object()) knee = id_of(results.at("front").value("knee", json()));
+  const std::string knee_note = results.contains("front") && results.at("front").is_object()
+                                    ? results.at("front").value("knee_note", std::string()) : std::string();
   const std::string front_of = results.contains("front") && results.at("front").is_object()
                                    ? results.at("front").value("of", std::string()) : std::string();
   std::vector<const Row*> adm;
@@ -618,16 +611,16 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
         << "' title " << gq("optimal set of the selection (" + std::to_string(optimal.size()) + ")") << " noenhanced";
     if (valid(mk.selected))
       b << ", \\\n  '' index 3 using 2:($3/" << dat(scale) << ") with points pt 3 ps 2.8 lw 2.5 lc rgb '" << kSelected
-        << "' title " << gq("selected #" + std::to_string(*mk.selected) + ": " + design_text(rows[*mk.selected])) << " noenhanced";
+        << "' title " << gq("selected #" + std::to_string(*mk.selected)) << " noenhanced";
     if (valid(mk.runner_up))
       b << ", \\\n  '' index 5 using 2:($3/" << dat(scale) << ") with points pt 8 ps 2.2 lw 2 lc rgb '" << kRunnerUp
-        << "' title " << gq("runner-up #" + std::to_string(*mk.runner_up) + ": " + design_text(rows[*mk.runner_up])) << " noenhanced";
+        << "' title " << gq("runner-up #" + std::to_string(*mk.runner_up)) << " noenhanced";
     if (valid(knee))
       b << ", \\\n  '' index 6 using 2:($3/" << dat(scale) << ") with points pt 4 ps 3.2 lw 2 lc rgb '#2ca02c' title "
-        << gq("knee of the front #" + std::to_string(*knee) + ": " + design_text(rows[*knee])) << " noenhanced";
+        << gq("knee of the front #" + std::to_string(*knee)) << " noenhanced";
     if (valid(mk.reference))
       b << ", \\\n  '' index 4 using 2:($3/" << dat(scale) << ") with points pt 12 ps 2.6 lw 2 lc rgb '" << kReference
-        << "' title " << gq(mk.reference_label + " #" + std::to_string(*mk.reference) + ": " + design_text(rows[*mk.reference])) << " noenhanced";
+        << "' title " << gq(mk.reference_label + " #" + std::to_string(*mk.reference)) << " noenhanced";
     b << "\n";
     f.body = b.str();
     std::ostringstream c;
@@ -642,7 +635,13 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
         << ") is joined by a line; the optimal set of the selection rule (green rings), the selected design (red), the "
            "runner-up (purple triangle) and "
         << mk.reference_label << " (orange diamond) are marked and labelled by design id; no other point is labelled.";
+      c << " Marked:";
+      if (valid(mk.selected)) c << " selected #" << *mk.selected << " (" << design_text(rows[*mk.selected]) << ");";
+      if (valid(mk.runner_up)) c << " runner-up #" << *mk.runner_up << " (" << design_text(rows[*mk.runner_up]) << ");";
+      if (valid(knee)) c << " knee #" << *knee << " (" << design_text(rows[*knee]) << ");";
+      if (valid(mk.reference)) c << " " << mk.reference_label << " #" << *mk.reference << " (" << design_text(rows[*mk.reference]) << ").";
       if (valid(knee)) c << " The knee of the front (largest sum of normalised objectives, docs/SELECTION.md) is the green square.";
+      else if (!knee_note.empty()) c << " The front has " << knee_note << ".";
       if (!front_of.empty()) c << " The front is that of " << front_of << ".";
       std::size_t unsearched = 0;
       for (const Row& r : rows) unsearched += !r.searched;
@@ -1318,19 +1317,7 @@ std::vector<Fig> checks_figures(const json& results, const std::vector<Row>& row
 
 // ---- HTML ------------------------------------------------------------------------------
 
-std::string table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& body) {
-  std::ostringstream s;
-  s << "<table>\n<tr>";
-  for (const auto& h : head) s << "<th>" << html(h) << "</th>";
-  s << "</tr>\n";
-  for (const auto& r : body) {
-    s << "<tr>";
-    for (const auto& c : r) s << "<td>" << html(c) << "</td>";
-    s << "</tr>\n";
-  }
-  s << "</table>\n";
-  return s.str();
-}
+using report_html::table;
 
 std::vector<std::string> design_cells(const Row& r) {
   return {std::to_string(r.id), fmt(r.n), fmt(r.material), fmt(r.R), fmt(r.r), fmt(r.H0), human(r.A_w, 6),
@@ -1345,10 +1332,18 @@ std::string margin_table(const json& results, const json& other, const std::vect
   const json& m = other.at("margin_of_selected");
   std::vector<std::vector<std::string>> body;
   const auto oid = id_of(other);
-  for (const json& c : results.value("selection_rule", json::object()).value("criteria", json::array())) {
+  // A lexicographic rule's criteria; a front rule's objectives (it has no criteria).
+  json by = results.value("selection_rule", json::object()).value("criteria", json::array());
+  if (by.empty()) by = results.value("objectives", json::array());
+  auto value = [&](const Row& r, const std::string& fig) {
+    if (fig == "A_w") return r.A_w;
+    if (fig == "min_fJ") return r.min_fJ;
+    return num(r.figures, fig.c_str());
+  };
+  for (const json& c : by) {
     const std::string fig = c.value("figure", std::string("?"));
-    const double sel = fig == "A_w" ? rows[*mk.selected].A_w : fig == "min_fJ" ? rows[*mk.selected].min_fJ : kNaN;
-    const double oth = oid && *oid < rows.size() ? (fig == "A_w" ? rows[*oid].A_w : fig == "min_fJ" ? rows[*oid].min_fJ : kNaN) : kNaN;
+    const double sel = value(rows[*mk.selected], fig);
+    const double oth = oid && *oid < rows.size() ? value(rows[*oid], fig) : kNaN;
     body.push_back({fig + " (" + c.value("sense", std::string("?")) + ")", human(sel, 8), human(oth, 8), human(num(m, fig.c_str()), 4),
                     human(num(m, (fig + "_relative").c_str()), 3),
                     m.contains(fig + "_tied") && m.at(fig + "_tied").is_boolean() ? (m.at(fig + "_tied").get<bool>() ? "tied" : "not tied") : "—"});
@@ -1564,6 +1559,8 @@ ReportOutcome write_report(const json& results, const ReportProblem& rp, const R
       << table(kDesignHead, {design_cells(s)});
     if (std::isfinite(s.fJ_theta)) h << "<p>min f_J is reached at θ = " << fmt(s.fJ_theta, 5) << " rad, y = " << fmt(s.fJ_y, 5) << " m.</p>\n";
     h << "<p>Explanation of the selection:</p>\n<pre>" << html(results.at("selected").value("explanation", std::string("—"))) << "</pre>\n";
+    const std::string sheet = report_html::datasheet_table(results.at("designs").at(s.id));
+    if (!sheet.empty()) h << "<h4>Spring data sheet of the selected design</h4>\n" << sheet;
   } else {
     h << "<p class=\"note\">No admissible design: nothing was selected.</p>\n";
   }
@@ -1595,6 +1592,7 @@ ReportOutcome write_report(const json& results, const ReportProblem& rp, const R
   };
   h << "<h2 id=\"pareto\">Pareto front</h2>\n";
   section_figs("pareto");
+  h << report_html::front_table(results);
 
   // Stages.
   h << "<h2 id=\"stages\">Stages</h2>\n";

@@ -65,6 +65,27 @@ std::string percent(const json& rel) {
   return s.str();
 }
 
+// The explanation of the last stage (what a front rule says about its choice).
+std::string selection_explanation(const json& results) {
+  const json stages = results.value("stages", json::array());
+  if (!stages.is_array() || stages.empty() || !stages.back().is_object()) return "";
+  return stages.back().value("explanation", std::string());
+}
+
+// "A_w -0.0233 (-59.8 %), fJ_mean 7.38e+09 (+55.7 %)": the selected design minus the
+// runner-up in each objective, from /runner_up/margin_of_selected.
+std::string objective_margins(const json& results) {
+  const json m = results.at("runner_up").value("margin_of_selected", json::object());
+  std::string out;
+  for (const json& o : results.value("objectives", json::array())) {
+    if (!o.is_object() || !o.contains("figure") || !o.at("figure").is_string()) continue;
+    const std::string f = o.at("figure").get<std::string>();
+    if (!m.is_object() || !m.contains(f)) continue;
+    out += (out.empty() ? "" : ", ") + f + " " + num(m.at(f), 3) + percent(m.value(f + "_relative", json()));
+  }
+  return out.empty() ? "nothing the file records" : out;
+}
+
 }  // namespace
 
 std::vector<std::string> failed_default_checks(const json& results, const json& design) {
@@ -120,7 +141,19 @@ std::string verdict(const json& results) {
       << num(b.value("A_w_error", json()), 3) << " m·rad, min f_J = " << num(b.value("min_fJ", json())) << "; "
       << admissible << " of " << designs.size() << " designs are admissible. ";
     const json* ru = design_of(results, results.value("runner_up", json()));
-    if (ru) {
+    const json rule = results.value("selection_rule", json::object());
+    const std::string front_rule = rule.is_object() ? rule.value("rule", std::string()) : std::string();
+    if (front_rule == "knee" || front_rule == "compromise") {
+      // A front rule (knee, compromise) trades the objectives: say how, not an A_w lead.
+      s << "It is chosen by the " << front_rule << " rule on the " << rule.value("front", std::string("exact"))
+        << " Pareto front: " << selection_explanation(results) << " ";
+      if (ru) {
+        s << "Against the runner-up " << design_text(results.at("runner_up").at("design")) << " it differs by "
+          << objective_margins(results) << ". ";
+      } else {
+        s << "There is no runner-up. ";
+      }
+    } else if (ru) {
       const json& m = results.at("runner_up").value("margin_of_selected", json::object());
       s << "It leads the runner-up " << design_text(results.at("runner_up").at("design")) << " by "
         << num(m.value("A_w", json()), 3) << " m·rad in A_w" << percent(m.value("A_w_relative", json()))

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "springopt/pareto.hpp"
@@ -120,6 +121,23 @@ TEST(FrontRules, KneeAndCompromiseByHand) {
   // A constant objective carries no information: it adds 0 to every score.
   const std::vector<double> k3 = knee_scores({{0, 10, 5}, {5, 9, 5}, {10, 0, 5}});
   EXPECT_NEAR(k3[1], 1.4, 1e-12);
+}
+
+TEST(FrontRules, KneeExistsOnlyWhereTheFrontBulgesTowardTheIdeal) {
+  // Convex toward the ideal: (5, 9) lies beyond the chord from (0, 10) to (10, 0).
+  EXPECT_EQ(knee_point({{0, 10}, {5, 9}, {9, 3}, {10, 0}}), std::optional<std::size_t>(1));
+  // Bending away from the ideal (normalised (0.3, 0.4) under the chord x + y = 1): the
+  // largest sums are the two ends, 1 each, and there is no knee.
+  EXPECT_EQ(knee_point({{0, 10}, {3, 4}, {10, 0}}), std::nullopt);
+  // A straight front: every sum is 1; no knee either.
+  EXPECT_EQ(knee_point({{0, 10}, {5, 5}, {10, 0}}), std::nullopt);
+  // One design, or two ends only: nothing between the extremes.
+  EXPECT_EQ(knee_point({{1, 1}}), std::nullopt);
+  EXPECT_EQ(knee_point({{0, 1}, {1, 0}}), std::nullopt);
+  // 3-D: the extremes (best in one objective) are (0,0,10), (0,10,0), (10,0,0) with sum 1;
+  // (6, 6, 6) normalises to 1.8 and is the knee; (2, 2, 2) (0.6) would not be.
+  EXPECT_EQ(knee_point({{10, 0, 0}, {0, 10, 0}, {0, 0, 10}, {6, 6, 6}}), std::optional<std::size_t>(3));
+  EXPECT_EQ(knee_point({{10, 0, 0}, {0, 10, 0}, {0, 0, 10}, {2, 2, 2}}), std::nullopt);
 }
 
 TEST(RankCorrelation, ByHand) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace springopt {
@@ -38,6 +39,13 @@ std::vector<std::vector<double>> normalise_front(const std::vector<std::vector<d
 /// the hyperplane through the extremes in 2-D (the line joining the two ends of the front).
 /// Score = that sum. Ties: the lower index. Front must be non-empty.
 std::vector<double> knee_scores(const std::vector<std::vector<double>>& front);
+/// The knee of `front`, if it has one: the index of the point with the largest knee score,
+/// provided that point is not an extreme of the front (best in some objective among points
+/// with that objective's range non-zero) and its score beats every extreme's by more than
+/// rounding (1e-12; the scores are sums of at most a few numbers in [0, 1]). A front that is
+/// straight, or bends away from the ideal point (concave), has no knee: its best knee scores
+/// are its ends. Empty → none.
+std::optional<std::size_t> knee_point(const std::vector<std::vector<double>>& front);
 /// Compromise: the point nearest (Euclidean) to the ideal point (1, …, 1) of the normalised
 /// objectives. Score = −distance (larger is better). Ties: the lower index.
 std::vector<double> compromise_scores(const std::vector<std::vector<double>>& front);
