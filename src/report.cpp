@@ -397,13 +397,18 @@ double row_figure(const Row& r, const std::string& name) {
   return name == "A_w" ? r.A_w : name == "min_fJ" ? r.min_fJ : kNaN;
 }
 
-std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all_rows, const Marks& mk,
-                                std::vector<std::string>* notes) {
-  // The axes are the first two objectives (the default: A_w and min_fJ). The plotting code
-  // below keeps its field names: A_w is the abscissa, min_fJ the ordinate.
+// The front figure of objectives `ia` (abscissa) and `ib` (ordinate); with its zoom for the
+// first pair. With more than two objectives each figure is a projection of the front: its
+// members are drawn as points, not joined, since they need not be non-dominated in the pair.
+std::vector<Fig> pareto_pair_figures(const json& results, const std::vector<Row>& all_rows, const Marks& mk,
+                                     std::vector<std::string>* notes, std::size_t ia, std::size_t ib) {
+  // The default axes are A_w and min_fJ. The plotting code below keeps its field names:
+  // A_w is the abscissa, min_fJ the ordinate.
   const json objs = results.value("objectives", json::array());
-  const std::string fx = objs.size() >= 1 ? objs[0].value("figure", std::string("A_w")) : "A_w";
-  const std::string fy = objs.size() >= 2 ? objs[1].value("figure", std::string("min_fJ")) : "min_fJ";
+  const std::string fx = objs.size() > ia ? objs[ia].value("figure", std::string("A_w")) : "A_w";
+  const std::string fy = objs.size() > ib ? objs[ib].value("figure", std::string("min_fJ")) : "min_fJ";
+  const bool first = ia == 0 && ib == 1, projection = objs.size() > 2;
+  const std::string stem = first ? "pareto" : "pareto-" + fx + "-" + fy, datname = stem + ".dat";
   std::vector<Row> rows = all_rows;
   for (Row& r : rows) {
     r.A_w = row_figure(r, fx);
@@ -460,8 +465,9 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
   const double scale = std::pow(10.0, k);
 
   std::ostringstream d;
-  d << "# Pareto front data (" << problem_name(results) << "). min_fJ in SI units, not scaled.\n";
-  d << "# index 0: admissible designs: id A_w[m*rad] min_fJ\n";
+  d << "# Pareto front data (" << problem_name(results) << "). Columns of every block: id " << fx << " " << fy
+    << " (SI units, not scaled).\n";
+  d << "# index 0: admissible designs\n";
   for (const Row* r : adm) d << r->id << ' ' << dat(r->A_w) << ' ' << dat(r->min_fJ) << '\n';
   d << "\n\n# index 1: Pareto front (by A_w): id A_w min_fJ\n";
   for (const Row* r : front) d << r->id << ' ' << dat(r->A_w) << ' ' << dat(r->min_fJ) << '\n';
@@ -491,17 +497,17 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
 
   auto build = [&](bool zoom) {
     Fig f;
-    f.meta.stem = zoom ? "pareto-zoom" : "pareto";
+    f.meta.stem = zoom ? "pareto-zoom" : stem;
     f.height = 800;
     f.meta.section = "pareto";
-    f.meta.data_files = {"pareto.dat"};
+    f.meta.data_files = {datname};
     f.meta.title = zoom ? "Pareto front, zoomed on the front" : "Pareto front: " + fx + " against " + fy;
     f.title = zoom ? "Pareto front (zoom): " + pair : "Pareto front: " + pair;
     f.subtitles = {"problem " + problem_name(results) + ": " + std::to_string(adm.size()) + " admissible designs of " +
                        std::to_string(rows.size()) + " evaluated",
                    model_line(results)};
     if (valid(mk.selected)) f.subtitles.insert(f.subtitles.begin() + 1, "selected #" + std::to_string(*mk.selected) + ": " + design_text(rows[*mk.selected]));
-    if (!zoom) f.files = {{"pareto.dat", data}};
+    if (!zoom) f.files = {{datname, data}};
     std::ostringstream b;
     b << "set xlabel " << gq(xlabel) << " noenhanced\n"
       << "set ylabel \"" << yname << " [×10^{" << k << "}, SI]\"\n"
@@ -601,10 +607,10 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
           << "' lw 1 head size screen 0.008,20 back\n";
       }
     }
-    b << "plot 'pareto.dat' index 0 using 2:($3/" << dat(scale) << ") with points pt 7 ps 0.6 lc rgb '#a8a8a8' title "
+    b << "plot '" << datname << "' index 0 using 2:($3/" << dat(scale) << ") with points pt 7 ps 0.6 lc rgb '#a8a8a8' title "
       << gq("admissible designs (" + std::to_string(adm.size()) + ")") << " noenhanced";
     if (!front.empty())
-      b << ", \\\n  '' index 1 using 2:($3/" << dat(scale) << ") with linespoints pt 7 ps 0.9 lw 2 lc rgb '" << kFront
+      b << ", \\\n  '' index 1 using 2:($3/" << dat(scale) << ") with " << (projection ? "points" : "linespoints") << " pt 7 ps 0.9 lw 2 lc rgb '" << kFront
         << "' title " << gq("Pareto front (" + std::to_string(front.size()) + " designs)") << " noenhanced";
     if (!optimal.empty())
       b << ", \\\n  '' index 2 using 2:($3/" << dat(scale) << ") with points pt 6 ps 2.4 lw 2 lc rgb '" << kOptimal
@@ -632,7 +638,10 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
       c << "Every admissible evaluated design (grey; " << adm.size() << " of " << rows.size()
         << " evaluated) by " << fx << " and " << fy << " (docs/FIGURES.md; the ordinate scaled by 10^"
         << k << "). The Pareto front (blue, non-dominated on the objectives " << objectives
-        << ") is joined by a line; the optimal set of the selection rule (green rings), the selected design (red), the "
+        << (projection ? ") is drawn as points: this is a projection of the " + std::to_string(objs.size()) +
+                             "-objective front onto two of its objectives, so a member may look dominated here"
+                       : std::string(") is joined by a line"))
+        << "; the optimal set of the selection rule (green rings), the selected design (red), the "
            "runner-up (purple triangle) and "
         << mk.reference_label << " (orange diamond) are marked and labelled by design id; no other point is labelled.";
       c << " Marked:";
@@ -661,7 +670,18 @@ std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& all
     f.meta.caption = c.str();
     return f;
   };
+  if (!first) return {build(false)};
   return {build(false), build(true)};
+}
+
+std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,
+                                std::vector<std::string>* notes) {
+  const std::size_t m = results.value("objectives", json::array()).size();
+  if (m != 3) return pareto_pair_figures(results, rows, mk, notes, 0, 1);
+  std::vector<Fig> out;
+  for (auto [a, b] : {std::pair<std::size_t, std::size_t>{0, 1}, {0, 2}, {1, 2}})
+    for (Fig& f : pareto_pair_figures(results, rows, mk, notes, a, b)) out.push_back(std::move(f));
+  return out;
 }
 
 }  // namespace
