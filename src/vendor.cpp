@@ -52,6 +52,56 @@ CheckResult published_rate_check(const Design& d, double G) {
   return c;
 }
 
+CheckResult published_solid_length_check(const Design& d, const Spring& s, const MakerOptions& problem) {
+  CheckResult c;
+  c.name = "published_solid_length";
+  c.unit = "1";
+  c.relation = "<=";
+  c.advisory = true;
+  if (!d.vendor || !d.vendor->solid_length) {
+    c.status = CheckResult::Status::not_evaluable;
+    c.basis = "no published solid length";
+    return c;
+  }
+  const double model = solid_length(s, maker_options_for(d, problem)), wire = 2.0 * s.r;
+  const double published = *d.vendor->solid_length;
+  c.value = std::abs(published - model) / wire;
+  c.limit = 1.0;
+  c.status = c.value <= c.limit ? CheckResult::Status::pass : CheckResult::Status::fail;
+  c.basis = "published L_c " + g6(published * 1e3) + " mm against " + g6(model * 1e3) +
+            " mm (EN 13906-1 9.10 with this part's end type and total coils): " + g6(c.value) +
+            " wire diameters apart; one or more suggests misread total coils, end type or d";
+  return c;
+}
+
+CheckResult published_max_load_check(const Design& d, const Spring& s, const MakerOptions& problem) {
+  CheckResult c;
+  c.name = "published_max_load";
+  c.unit = "1";
+  c.relation = "<=";
+  c.advisory = true;
+  const double Lc = solid_length(s, maker_options_for(d, problem));
+  const double Fc = model_axial_rate(d, s.G) * (s.H0 - Lc);
+  if (!d.vendor || !d.vendor->max_load || !(Fc > 0.0)) {
+    c.status = CheckResult::Status::not_evaluable;
+    c.basis = !d.vendor || !d.vendor->max_load ? "no published maximum load" : "no force at solid length (L_c >= L0)";
+    return c;
+  }
+  c.value = *d.vendor->max_load / Fc;
+  c.limit = 1.0 + d.vendor->rate_tolerance;
+  c.status = c.value <= c.limit ? CheckResult::Status::pass : CheckResult::Status::fail;
+  c.basis = "published maximum load " + g6(*d.vendor->max_load) + " N against the force at solid length F_c = " +
+            g6(Fc) + " N (model rate, L0 = " + g6(s.H0 * 1e3) + " mm, L_c = " + g6(Lc * 1e3) +
+            " mm): ratio " + g6(c.value) + "; a spring cannot carry more than F_c, so a ratio above 1 + the rate " +
+            "tolerance means a unit slip or a wrong rate or length";
+  return c;
+}
+
+std::vector<CheckResult> vendor_checks(const Design& d, const Spring& s, const MakerOptions& problem) {
+  if (!d.vendor) return {};
+  return {published_rate_check(d, s.G), published_solid_length_check(d, s, problem), published_max_load_check(d, s, problem)};
+}
+
 MakerOptions maker_options_for(const Design& d, const MakerOptions& problem) {
   MakerOptions o = problem;
   if (!d.vendor) return o;

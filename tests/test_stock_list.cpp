@@ -442,6 +442,53 @@ TEST(VendorList, PublishedRateCheckedAgainstTheClosedForm) {
   EXPECT_EQ(published_rate_check(d, 81.5e9).status, CheckResult::Status::fail);
 }
 
+TEST(VendorList, PublishedSolidLengthAndMaxLoadCheckedAgainstTheFormulas) {
+  // By hand: d = 3 mm, D = 30 mm, n = 10, 12 total coils, closed and ground:
+  // L_c = n_t d = 36 mm; rate 3056.25 N/m (above); L0 = 105 mm, so F_c = 3056.25 * 0.069 = 210.88 N.
+  Design d;
+  d.n = 10;
+  d.R = 0.015;
+  d.r = 0.0015;
+  Spring s;
+  s.n = 10;
+  s.R = 0.015;
+  s.r = 0.0015;
+  s.G = 81.5e9;
+  s.E = 206e9;
+  s.H0 = 0.105;
+  MakerOptions o;  // closed_ground, 2 end coils: n_t = 12
+  EXPECT_EQ(published_solid_length_check(d, s, o).status, CheckResult::Status::not_evaluable);
+  EXPECT_TRUE(vendor_checks(d, s, o).empty());
+  auto v = std::make_shared<VendorData>();
+  d.vendor = v;
+  v->solid_length = 0.0355;  // half a wire below the formula's bound: a maker's ground ends
+  CheckResult c = published_solid_length_check(d, s, o);
+  EXPECT_EQ(c.status, CheckResult::Status::pass);
+  EXPECT_NEAR(c.value, 0.5 / 3.0, 1e-12);
+  EXPECT_TRUE(c.advisory);
+  v->solid_length = 0.042;  // two coils more than n_t: total coils misread
+  EXPECT_EQ(published_solid_length_check(d, s, o).status, CheckResult::Status::fail);
+  v->n_total = 14;  // the part's own total coils: L_c = 42 mm, now consistent
+  EXPECT_EQ(published_solid_length_check(d, s, o).status, CheckResult::Status::pass);
+  v->n_total.reset();
+  v->end_type = "closed";  // unground ends: (n_t + 1.5) d = 40.5 mm, 0.5 d from 42 mm
+  EXPECT_NEAR(published_solid_length_check(d, s, o).value, 0.5, 1e-9);
+  v->end_type.clear();
+  // Max load: 200 N is 0.948 F_c (pass); 100 kgf written as 981 N is 4.65 F_c (fail).
+  v->max_load = 200.0;
+  c = published_max_load_check(d, s, o);
+  EXPECT_EQ(c.status, CheckResult::Status::pass);
+  EXPECT_NEAR(c.value, 200.0 / (3056.25 * 0.069), 1e-9);
+  EXPECT_NEAR(c.limit, 1.10, 1e-15);
+  v->max_load = 981.0;
+  EXPECT_EQ(published_max_load_check(d, s, o).status, CheckResult::Status::fail);
+  const std::vector<CheckResult> all = vendor_checks(d, s, o);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0].name, "published_rate");
+  EXPECT_EQ(all[1].name, "published_solid_length");
+  EXPECT_EQ(all[2].name, "published_max_load");
+}
+
 TEST(VendorList, ThePartsEndTypeAndTotalCoilsReachTheMakersChecks) {
   Design d;
   d.n = 10;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "springopt/manufacturing.hpp"
 #include "springopt/material.hpp"
@@ -21,6 +22,25 @@ double model_axial_rate(const Design& d, double G);
 /// flags the part: a wrong material mapping or a unit slip, or a vendor's G that differs
 /// from the catalogue's). not_evaluable when the design has no published rate.
 CheckResult published_rate_check(const Design& d, double G);
+
+/// The published solid length against the one the maker's checks use (solid_length(): n_t d
+/// for ground ends, (n_t + 1.5) d otherwise, EN 13906-1 9.10, with the part's own end type and
+/// total coils through maker_options_for): value |L_c,published − L_c,model| / d in wire
+/// diameters, limit 1, "<=", advisory. A maker's L_c sits at or a little below the formula's
+/// upper bound (ground end coils); one wire diameter or more apart means the total coils, the
+/// end type or d was read wrongly. not_evaluable without a published solid length.
+CheckResult published_solid_length_check(const Design& d, const Spring& s, const MakerOptions& problem);
+
+/// The published maximum load against the force at solid length of the model's rate,
+/// F_c = k_model (L0 − L_c,model): value F_max,published / F_c, limit 1 + the list's
+/// rate_tolerance, "<=", advisory. A spring cannot carry more than its force at solid length
+/// (within the tolerance the rate check allows), so a fail means a unit slip (kgf, lbf) or a
+/// wrong rate or length. not_evaluable without a published maximum load or when F_c ≤ 0.
+CheckResult published_max_load_check(const Design& d, const Spring& s, const MakerOptions& problem);
+
+/// The three vendor checks of a stock-list part, in this order: published_rate,
+/// published_solid_length, published_max_load. Empty for a design without vendor data.
+std::vector<CheckResult> vendor_checks(const Design& d, const Spring& s, const MakerOptions& problem);
 
 /// The maker's options for one design: the problem's, with a stock-list row's end type
 /// (closed_ground or closed) and total coils (end_coils = n_total − n) where it gives them.
