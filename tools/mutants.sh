@@ -87,9 +87,9 @@ quick="Spring.*:FractionalCoils.*:Joint.*:StiffnessIndex.*:Oracle.*:BeamFE.*:Wor
 # One test program from the library objects, `$1` replacing its unmutated twin.
 link() {
   local mutated="$1" objs=() o
-  for o in "$libdir"/src/*.o; do
+  while IFS= read -r o; do
     if [ -n "$mutated" ] && [ "$(basename "$o")" = "$(basename "$mutated")" ]; then objs+=("$mutated"); else objs+=("$o"); fi
-  done
+  done < <(find "$libdir/src" -name '*.o' | sort)  # src/ and its subfolders (src/report/)
   nice "$cxx" $flags "${test_objects[@]}" "${objs[@]}" -o "$work/tests" $libs -lpthread >"$work/link.log" 2>&1
 }
 # Runs the program with a gtest filter; prints the failing tests. Returns 1 if any fails.
