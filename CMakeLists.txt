@@ -51,6 +51,7 @@ add_library(springopt_lib
   src/stock_columns.cpp
   src/stock_list.cpp
   src/units.cpp
+  src/valid.cpp
   src/design_text.cpp
   src/vendor.cpp
   src/manufacturing.cpp

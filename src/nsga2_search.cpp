@@ -1,4 +1,5 @@
 #include "springopt/nsga2_search.hpp"
+#include "springopt/valid.hpp"
 
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/batch_evaluators/default_bfe.hpp>
@@ -115,8 +116,10 @@ void parse_nsga2(const JsonObject& so, SearchSpec* s) {
   if (!(n.eta_m >= 1.0 && n.eta_m < 100.0)) o.fail("eta_m", "must be in [1, 100)");
 }
 
-std::vector<std::size_t> run_nsga2(const SearchSpec& s, const RunOptions&, SearchOutcome* out,
+std::vector<std::size_t> run_nsga2(const SearchSpec& s, const RunOptions& o, SearchOutcome* out,
                                    const std::function<std::vector<std::size_t>(const std::vector<Design>&)>& add) {
+  require_valid(s.nsga2, "run_nsga2", "NSGA-II settings");
+  require_valid(o, "run_nsga2", "run options");
   auto sh = std::make_shared<Shared>();
   sh->spec = &s;
   sh->out = out;

@@ -240,6 +240,11 @@ Problem parse_problem(const nlohmann::json& doc, const std::string& where, const
   if (root.has("tolerances")) p.tolerances = parse_tolerances(root.at("tolerances"), where, "/tolerances", base_dir);
   p.search = doc.contains("search") ? doc.at("search") : nlohmann::json();
   p.raw = doc;
+  // The library's own rules (valid.cpp) as a backstop: the checks above name the JSON path
+  // first, so this fires only if the two ever disagree.
+  std::string why;
+  if (!p.joint.valid(&why) || !p.limits.valid(&why) || !p.model.spring.valid(&why) || !p.model.workspace.valid(&why))
+    throw InputError(where + ": " + why);
   return p;
 }
 

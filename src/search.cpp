@@ -1,4 +1,5 @@
 #include "springopt/search.hpp"
+#include "springopt/valid.hpp"
 
 #include <nlopt.hpp>
 #include <unistd.h>
@@ -759,6 +760,13 @@ void rank_and_select(const SearchSpec& s, const std::vector<std::size_t>& candid
 }
 
 SearchOutcome run_search(const Problem& p, const SearchSpec& s, const RunOptions& o) {
+  require_valid(o, "run_search", "run options");
+  require_valid(p.joint, "run_search", "joint");
+  require_valid(p.limits, "run_search", "limits");
+  require_valid(p.model.spring, "run_search", "spring options");
+  require_valid(p.model.workspace, "run_search", "workspace options");
+  if (s.method == Method::nsga2) require_valid(s.nsga2, "run_search", "NSGA-II settings");
+  if (s.method == Method::nlopt) require_valid(s.nlopt, "run_search", "NLopt settings");
   const auto t0 = std::chrono::steady_clock::now();
   SearchOutcome out;
   std::map<std::string, std::size_t> seen;

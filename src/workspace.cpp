@@ -1,4 +1,5 @@
 #include "springopt/workspace.hpp"
+#include "springopt/valid.hpp"
 
 #include <algorithm>
 #include <array>
@@ -423,6 +424,11 @@ std::vector<Interval> feasible_intervals(const Joint& j, const Spring& s, const 
 WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits& lim,
                                   const SpringOptions& sopt, const WorkspaceOptions& wopt,
                                   const FeasibleObserver& observer) {
+  require_valid(j, "analyse_workspace", "joint");
+  require_valid(s, "analyse_workspace", "spring");
+  require_valid(lim, "analyse_workspace", "limits");
+  require_valid(sopt, "analyse_workspace", "spring options");
+  require_valid(wopt, "analyse_workspace", "workspace options");
   WorkspaceResult res;
   SectionScanner scan(j, s, lim, sopt, wopt.ny, &res, &observer);
   const double span = lim.theta_max - lim.theta_min;
@@ -455,6 +461,12 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
 
 std::vector<MapRow> workspace_map(const Joint& j, const Spring& s, const Limits& lim,
                                   const SpringOptions& sopt, int ny, int ntheta) {
+  require_valid(j, "workspace_map", "joint");
+  require_valid(s, "workspace_map", "spring");
+  require_valid(lim, "workspace_map", "limits");
+  require_valid(sopt, "workspace_map", "spring options");
+  if (ny < 1 || ntheta < 1 || ny > 100000 || ntheta > 100000)
+    throw std::invalid_argument("workspace_map: ny and ntheta must be in [1, 100000]");
   std::vector<MapRow> rows;
   rows.reserve(static_cast<size_t>(ny + 1) * (ntheta + 1));
   for (int it = 0; it <= ntheta; ++it) {

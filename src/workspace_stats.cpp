@@ -1,4 +1,5 @@
 #include "springopt/workspace_stats.hpp"
+#include "springopt/valid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +46,10 @@ double y_range_of(const std::vector<Column>& cols, int step) {
 
 WorkspaceStats workspace_stats(const Joint& j, const Spring& s, const Limits& lim, const SpringOptions& sopt,
                                int ny, int ntheta) {
+  require_valid(j, "workspace_stats", "joint");
+  require_valid(s, "workspace_stats", "spring");
+  require_valid(lim, "workspace_stats", "limits");
+  require_valid(sopt, "workspace_stats", "spring options");
   if (ntheta < 2 || ntheta % 2 != 0) throw std::invalid_argument("workspace_stats: ntheta must be even and >= 2");
   if (ny < 1) throw std::invalid_argument("workspace_stats: ny must be >= 1");
   WorkspaceStats st;

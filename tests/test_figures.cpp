@@ -108,7 +108,8 @@ TEST(WorkspaceStats, AgreesWithAFineMap) {
 
 TEST(WorkspaceStats, EmptyWorkspaceIsUndefinedAndBadGridsAreRefused) {
   Limits lim = paper_limits();
-  lim.T_max = 1.0;  // T_min = T_max = 1 N: no pose balances the spring
+  lim.T_min = 1.0;  // both tensions within a nanonewton of 1 N: no sampled pose balances the spring
+  lim.T_max = 1.0 + 1e-9;
   const WorkspaceStats st = workspace_stats(paper_joint(), paper_choice(), lim, kSpringOpts, 24, 32);
   EXPECT_EQ(st.feasible_columns, 0);
   EXPECT_TRUE(std::isnan(st.fJ_mean));

@@ -100,12 +100,15 @@ TEST(NanFeasibility, AbsurdInputsGiveNoNonFiniteFeasiblePoseOrFigure) {
   wo.ny = 8;
   wo.ntheta = 4;
   wo.max_depth = 3;
+  int through = 0;  // cases that reach the model rather than its validity rules
   for (const Case& c : absurd_cases()) {
-    if (c.refused) {
+    std::string why;
+    if (c.refused || !c.spring.valid(&why) || !c.joint.valid(&why)) {  // valid.cpp refuses most of them
       EXPECT_THROW(analyse_workspace(c.joint, c.spring, lim, {}, wo), std::invalid_argument) << c.name;
       EXPECT_THROW(workspace_map(c.joint, c.spring, lim, {}, 2, 2), std::invalid_argument) << c.name;
       continue;
     }
+    ++through;
     int bad = 0;
     for (const MapRow& row : workspace_map(c.joint, c.spring, lim, {}, 12, 12))
       if (row.reason == Reason::feasible && !finite(row.mech)) ++bad;
@@ -123,4 +126,5 @@ TEST(NanFeasibility, AbsurdInputsGiveNoNonFiniteFeasiblePoseOrFigure) {
     // workspace, as they are, while f_J is no number anywhere; such a design then has no
     // min_fJ and cannot satisfy a constraint on it.)
   }
+  EXPECT_GE(through, 2) << "G=1e-300 and a=1e-300 pass the validity rules and must reach the model";
 }

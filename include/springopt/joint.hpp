@@ -3,6 +3,8 @@
 // (eqs. 20–24, MODEL-NOTES §5). Units: SI; pose X = (y, θ).
 #pragma once
 
+#include <string>
+
 #include <array>
 #include <limits>
 
@@ -33,6 +35,9 @@ struct Joint {
   /// External wrench on the platform at O2, global axes: (F_x [N], F_y [N], M_z [N·m]).
   /// Zero in the paper's study.
   Vec3 external_wrench = Vec3::Zero();
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// x of the platform centre from the shaft constraint, eq. (1): x = −(y − d) tan θ [m].

@@ -62,6 +62,9 @@ struct NloptSpec {
   int max_evals_global = 200;
   int max_evals_local = 100;
   double xtol_rel = 1e-4;
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// Seeded NSGA-II over a product or stock space (pagmo2; docs/SEARCH.md, "NSGA-II"). The
@@ -72,6 +75,9 @@ struct Nsga2Spec {
   int max_generations = 200;
   unsigned seed = 1;
   double cr = 0.95, eta_c = 10.0, m = 0.25, eta_m = 20.0;  ///< pagmo::nsga2 operators
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 struct Objective {
@@ -123,6 +129,9 @@ struct RunOptions {
   bool progress = false;  ///< progress bar on stderr
   int shard_index = 0;    ///< evaluate only designs with index % shard_count == shard_index
   int shard_count = 1;
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// Evaluates the designs in parallel. The result is in input order and identical for any

@@ -7,6 +7,8 @@
 // Units: SI throughout (m, rad, N, N·m, Pa).
 #pragma once
 
+#include <string>
+
 #include "springopt/types.hpp"
 
 namespace springopt {
@@ -19,6 +21,9 @@ struct Spring {
   double E = 0.0;    ///< Young's modulus [Pa]
   double G = 0.0;    ///< shear modulus [Pa]
   double H0 = 0.0;   ///< free height [m]
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// How Δx enters the spring's displacement (MODEL-NOTES §3, last paragraph).
@@ -37,6 +42,9 @@ struct SpringOptions {
   DxForm dx_form = DxForm::paper;
   CoilIntegral integral = CoilIntegral::closed_form;
   int quadrature_nodes = 24;  ///< used by gauss_legendre only (2 … 200)
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 // ---- Coils of a possibly fractional n (docs/MODEL.md §3.5) ------------------------------

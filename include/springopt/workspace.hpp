@@ -20,6 +20,9 @@ struct Limits {
   double x_min = 0.0, x_max = 0.0;          ///< [m]
   double theta_min = 0.0, theta_max = 0.0;  ///< [rad]
   double y_min = 0.0, y_max = 0.0;          ///< [m]
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// Why a pose is (in)feasible; the first violated rule in this order wins.
@@ -44,6 +47,9 @@ struct WorkspaceOptions {
   int ntheta = 32;              ///< initial θ panels of the adaptive Simpson rule
   double area_rel_tol = 1e-5;   ///< target relative error of A_w
   int max_depth = 14;           ///< panel halvings allowed below the initial panels
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// Result of the workspace analysis. Before analyse_workspace fills it, areas are −1
