@@ -72,7 +72,7 @@ add_library(springopt_lib
 )
 add_library(springopt::springopt ALIAS springopt_lib)
 set_target_properties(springopt_lib PROPERTIES OUTPUT_NAME springopt)
-target_include_directories(springopt_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(springopt_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_definitions(springopt_lib PUBLIC SPRINGOPT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(springopt_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -157,3 +157,7 @@ if(SPRINGOPT_BUILD_BENCH)
     target_compile_definitions(${stem} PRIVATE SPRINGOPT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()
 endif()
+
+# cmake --install, springoptConfig.cmake, springopt.pc, springopt/version.hpp (and the
+# consumer test when the tests are built): cmake/springoptInstall.cmake.
+include(cmake/springoptInstall.cmake)
