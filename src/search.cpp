@@ -607,7 +607,7 @@ SearchSpec parse_search(const Problem& p) {
       s.objectives.push_back(ob);
     }
   } else {
-    s.objectives = {{"A_w", true}, {"min_fJ", true}};
+    s.objectives = {{"A_w", true, std::nullopt}, {"min_fJ", true, std::nullopt}};
   }
   if (root.has("constraints")) {
     const nlohmann::json& arr = root.at("constraints");
