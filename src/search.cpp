@@ -351,7 +351,7 @@ struct CallbackState {
   double scale;
 };
 
-// NLopt swallows exceptions thrown in callbacks (STYLE.md item 10): keep it, stop, rethrow.
+// NLopt swallows exceptions thrown in callbacks (docs/STYLE.md, rule 10): keep it, stop, rethrow.
 double nlopt_objective(unsigned, const double* x, double*, void* data) {
   auto* st = static_cast<CallbackState*>(data);
   try {
@@ -376,7 +376,7 @@ double nlopt_constraint(unsigned, const double* x, double*, void* data) {
 }
 
 // Runs one NLopt phase. The callbacks keep the first exception and force a stop; it is
-// rethrown here as it was (STYLE.md item 10). A round-off stop keeps the best point found.
+// rethrown here as it was (docs/STYLE.md, rule 10). A round-off stop keeps the best point found.
 nlopt::result optimize_keeping_errors(nlopt::opt& opt, CallbackState& st, std::vector<double>* x, double* best) {
   nlopt::result r = nlopt::FAILURE;
   try {

@@ -27,7 +27,7 @@ struct CoilFrame {
   double phi;    // arc angle φ_k = kθ/n of the frame
 };
 
-// Frame of coil k (MODEL-NOTES §3): C_k = (R_c (1 − cos φ_k), −R_c sin φ_k), R_c = −y/sin θ.
+// Frame of coil k (docs/MODEL.md §3): C_k = (R_c (1 − cos φ_k), −R_c sin φ_k), R_c = −y/sin θ.
 CoilFrame coil_frame(int k, double n, Pose pose) {
   const double phi = k * pose.theta / n;
   if (std::abs(pose.theta) < kStraightTheta) {

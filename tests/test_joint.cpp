@@ -1,4 +1,4 @@
-// Joint kinematics, statics and stiffness (MODEL-NOTES §2, §4, §5) against finite
+// Joint kinematics, statics and stiffness (docs/MODEL.md §1, §2, §4) against finite
 // differences and closed forms.
 #include <gtest/gtest.h>
 

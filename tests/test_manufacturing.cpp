@@ -139,7 +139,7 @@ TEST(Manufacturing, SolidLengthGapsAndPitchByHand) {
   MakerOptions c2;
   c2.end_type = EndType::closed;
   EXPECT_NEAR(get(spring_checks(s, 1, c2, t, {}), "pitch").value, 0.00945, kRoundOff);
-  // 25 coils of 4 mm wire do not fit 105 mm (MODEL-NOTES §8): L_c = 108 mm, pitch < d.
+  // 25 coils of 4 mm wire do not fit 105 mm (docs/MANUFACTURABILITY.md): L_c = 108 mm, pitch < d.
   const auto fat = spring_checks(paper_spring(25, 1, 0.02, 0.002), 1, ground, t, {});
   EXPECT_EQ(get(fat, "solid_length").status, Status::fail);
   EXPECT_EQ(get(fat, "pitch").status, Status::fail);

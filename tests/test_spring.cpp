@@ -1,4 +1,4 @@
-// Spring model (MODEL-NOTES §3): closed form against quadrature, the straight-spring
+// Spring model (docs/MODEL.md §3): closed form against quadrature, the straight-spring
 // closed forms, continuity at θ → 0⁻, and the structure of D and K.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Workspace (MODEL-NOTES §6): classification, the area against exact integrals where the
+// Workspace (docs/MODEL.md §5): classification, the area against exact integrals where the
 // boundary is known in closed form, convergence with its error estimate, and the paper's
 // design and a spring too soft to keep the cables taut.
 #include <gtest/gtest.h>
@@ -176,7 +176,7 @@ TEST(Workspace, SoftSpringLeavesTheWorkspaceNearlyEmpty) {
   // n = 10, No. 4, R = 0.0325 m, r = 0.00075 m: too soft to keep both cables above T_min.
   // Its area is pinned by the oracle path (test_oracle.cpp, OracleWorkspace.SoftSpring…);
   // here: at θ = 0 the section is exactly where T = k_ax (H0 − y) l/(2y) >= T_min
-  // (MODEL-NOTES §4), with k_ax = G r⁴/(4 n R³) and l = √((a − b)² + y²).
+  // (docs/MODEL.md §2), with k_ax = G r⁴/(4 n R³) and l = √((a − b)² + y²).
   const Joint j = paper_joint();
   const Limits lim = paper_limits();
   const Spring s = paper_spring(10, 4, 0.0325, 0.00075);

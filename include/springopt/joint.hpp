@@ -1,6 +1,6 @@
 // The cable-driven hybrid joint: kinematics and velocity Jacobian (paper eqs. 1–6),
-// cable tensions from statics (MODEL-NOTES §4), Cartesian stiffness and its index
-// (eqs. 20–24, MODEL-NOTES §5). Units: SI; pose X = (y, θ).
+// cable tensions from statics (docs/MODEL.md §2), Cartesian stiffness and its index
+// (eqs. 20–24, docs/MODEL.md §4). Units: SI; pose X = (y, θ).
 #pragma once
 
 #include <string>
@@ -14,7 +14,7 @@
 
 namespace springopt {
 
-/// Platform geometry (MODEL-NOTES §1): A_m = (∓a, 0), B_m = (∓b, 0) in the platform frame,
+/// Platform geometry (docs/MODEL.md §1): A_m = (∓a, 0), B_m = (∓b, 0) in the platform frame,
 /// pivot at (0, d). All in metres, a, b, d > 0.
 struct JointGeometry {
   double a = 0.0;
@@ -71,7 +71,7 @@ struct StructureDerivatives {
 StructureDerivatives structure_matrix_derivatives(const JointGeometry& g, const Kinematics& k);
 
 /// Cable tensions T = Jᵀ Q = B A⁻ᵀ Q for the generalised force Q (in (y, θ)) that the
-/// cables must balance (MODEL-NOTES §4). Precondition: !k.singular.
+/// cables must balance (docs/MODEL.md §2). Precondition: !k.singular.
 Vec2 cable_tensions(const Kinematics& k, const Vec2& Q);
 
 /// Generalised force in (y, θ) the cables balance: Q = −Pᵀ f + Pᵀ w_ext,

@@ -1,5 +1,5 @@
 // Strict reading of JSON documents with error messages that name the source, the JSON
-// path, the value and the rule (STYLE.md item 5), and atomic writing of output files.
+// path, the value and the rule (docs/STYLE.md, rule 5), and atomic writing of output files.
 #pragma once
 
 #include <cstdint>

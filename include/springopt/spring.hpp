@@ -1,8 +1,8 @@
 // The helical compression spring under lateral bending and compression:
-// the per-coil Castigliano model (paper eqs. 7–14, MODEL-NOTES §3) and the classical
+// the per-coil Castigliano model (paper eqs. 7–14, docs/MODEL.md §3) and the classical
 // closed forms of the straight spring it must reproduce.
 //
-// Conventions (MODEL-NOTES §1, §3): generalised forces f = (f_y, f_x, m) act ON the
+// Conventions (docs/MODEL.md §1, §3): generalised forces f = (f_y, f_x, m) act ON the
 // spring end at the platform centre O2; displacements are ordered (Δy, Δx, θ).
 // Units: SI throughout (m, rad, N, N·m, Pa).
 #pragma once
@@ -26,7 +26,7 @@ struct Spring {
   bool valid(std::string* why = nullptr) const;
 };
 
-/// How Δx enters the spring's displacement (MODEL-NOTES §3, last paragraph).
+/// How Δx enters the spring's displacement (docs/MODEL.md §3last paragraph).
 enum class DxForm {
   paper,  ///< eq. (14): Δx = −tanθ Δy − (y−d) sec²θ θ  (default)
   exact,  ///< the actual offset of O2: Δx = x = −(y−d) tanθ
@@ -73,7 +73,7 @@ struct ComplianceParts {
 
 /// Geometric compliance parts of a spring with n coils of mean radius R whose axis is a
 /// circular arc from O1 (tangent +y) to height `pose.y`, turning through `pose.theta`;
-/// moments are taken about `end` = O2 = (x, y) in global axes (MODEL-NOTES §3).
+/// moments are taken about `end` = O2 = (x, y) in global axes (docs/MODEL.md §3).
 /// θ = 0 (straight spring) is its own branch. Closed form; cost O(n). n may be fractional:
 /// the partial last coil is integrated over its angle in closed form (docs/MODEL.md §3.5).
 /// Preconditions: n ≥ 1 and finite, R > 0, pose.y > 0.
@@ -117,7 +117,7 @@ double helix_dxx_excess(const Spring& s, double L);
 
 /// Internal moment components on the wire of coil k (0 ≤ k < coil_count(n)) at angle α
 /// (α ∈ [0, coil_span(n, k)]; the upper end is the end of the coil) for the generalised force f = (f_y, f_x, m) on the spring
-/// end `end` = O2, at `pose` (MODEL-NOTES §3): returns (M_rad, M_ax, M_tan) [N·m] in the
+/// end `end` = O2, at `pose` (docs/MODEL.md §3): returns (M_rad, M_ax, M_tan) [N·m] in the
 /// element frame, M_tan being the torsion and M_rad, M_ax the bending components. Built as
 /// compliance_parts_quadrature builds them (element position, M = (O2 − P) × F + m ẑ, coil
 /// frame, element frame), so Σ_k ∫ (M_rad² + M_ax²) R dα = fᵀ·bending·f and

@@ -1,5 +1,5 @@
 // Homogenised stiffness indices of a unit-inconsistent 3×2 stiffness matrix
-// (paper eqs. 22–23, MODEL-NOTES §5).
+// (paper eqs. 22–23, docs/MODEL.md §4).
 #pragma once
 
 #include "springopt/types.hpp"

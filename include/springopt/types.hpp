@@ -15,7 +15,7 @@ using Mat2 = Eigen::Matrix2d;
 using Mat3 = Eigen::Matrix3d;
 using Mat32 = Eigen::Matrix<double, 3, 2>;
 
-/// Pose of the upper platform in the joint's coordinates X = (y, θ) (MODEL-NOTES §1).
+/// Pose of the upper platform in the joint's coordinates X = (y, θ) (docs/MODEL.md §1).
 /// y: height of the platform centre O2 above O1 [m]; theta: bending angle [rad],
 /// negative for the clockwise bend the study covers.
 struct Pose {

@@ -1,4 +1,4 @@
-// The wrench-feasible workspace (paper eqs. 15–19, Table 1; MODEL-NOTES §6):
+// The wrench-feasible workspace (paper eqs. 15–19, Table 1; docs/MODEL.md §5):
 // feasibility of a pose with its reason, the feasible area A_w in the (θ, y) plane,
 // the area A_xy swept by the platform centre, and min f_J over the feasible poses.
 #pragma once

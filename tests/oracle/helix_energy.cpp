@@ -117,7 +117,7 @@ struct Geometry {
   T S[3][2];  // structure matrix, rows (F_x, F_y, M_z)
 };
 
-// MODEL-NOTES §1–2, §5: x from the shaft, cables from A_m = (∓a, 0) to B_m = O2 ∓ b(cos θ,
+// docs/MODEL.md §1, §4: x from the shaft, cables from A_m = (∓a, 0) to B_m = O2 ∓ b(cos θ,
 // sin θ), S column m = −(u_m, (ρ_m × u_m)_z), ρ_m = B_m − O2.
 template <class T>
 Geometry<T> geometry(const Joint& j, T y, T th) {
@@ -226,7 +226,7 @@ PoseFigures pose_figures_from(const Helix& h, const Joint& j, double y, double t
   dT += JinvT_inv.cwiseAbs() * (64.0 * kEps * Jinv.cwiseAbs()).transpose() * T.cwiseAbs();
   out.T = {T, dT};
 
-  // K_J = −[∂S/∂y T, ∂S/∂θ T] − S K_l J⁻¹ (MODEL-NOTES §5).
+  // K_J = −[∂S/∂y T, ∂S/∂θ T] − S K_l J⁻¹ (docs/MODEL.md §4).
   const M32 S = real_S(gy), Sy = imag_S(gy), St = imag_S(gt);
   M2 Kl = M2::Zero();
   for (int m = 0; m < 2; ++m) Kl(m, m) = j.E_c * j.A_c / (g.l[m] + j.l_cw);

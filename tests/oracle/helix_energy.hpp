@@ -28,7 +28,7 @@ struct Helix {
   double R = 0, r = 0, E = 0, G = 0, H0 = 0;
 };
 
-/// The joint of MODEL-NOTES §1, §5: attachment half-widths a, b, pivot height d [m],
+/// The joint of docs/MODEL.md §1, §4: attachment half-widths a, b, pivot height d [m],
 /// cable modulus E_c [Pa], cross-section A_c [m²], winch length l_cw [m].
 struct Joint {
   double a = 0, b = 0, d = 0, E_c = 0, A_c = 0, l_cw = 0;
