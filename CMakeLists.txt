@@ -29,6 +29,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Pagmo REQUIRED)
+find_package(fmt REQUIRED)
 
 # The library: one source per concept, in the layers spring → joint → workspace → ...
 add_library(springopt_lib
@@ -79,7 +80,7 @@ target_include_directories(springopt_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_compile_definitions(springopt_lib PUBLIC SPRINGOPT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(springopt_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE GSL::gsl Threads::Threads NLopt::nlopt Pagmo::pagmo)
+  PRIVATE GSL::gsl Threads::Threads NLopt::nlopt Pagmo::pagmo fmt::fmt)
 target_compile_options(springopt_lib PRIVATE -Wall -Wextra -Wpedantic)
 
 # The command-line tool.

@@ -1,10 +1,11 @@
 #include "springopt/manufacturing.hpp"
 
+#include <fmt/printf.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
-#include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
 
@@ -34,13 +35,10 @@ constexpr double kCoilsMin = 2.0;
 constexpr double kStaticFraction = 0.5;
 constexpr double kSolidFraction = 0.56;
 
-std::string format(const char* f, ...) {
-  char buf[1024];
-  va_list ap;
-  va_start(ap, f);
-  std::vsnprintf(buf, sizeof buf, f, ap);
-  va_end(ap);
-  return buf;
+// printf-style text of the checks' `basis` lines, type-checked and of any length ({fmt}).
+template <class... Args>
+std::string format(const char* f, const Args&... args) {
+  return fmt::sprintf(f, args...);
 }
 
 double mm(double m) { return m * 1e3; }
