@@ -1,4 +1,5 @@
-// Common small types: fixed-size Eigen matrices, the pose, and the input error.
+// Common small types: fixed-size Eigen matrices and the pose (and, for older includers,
+// the input error of input_error.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -6,6 +7,8 @@
 #include <Eigen/LU>
 #include <stdexcept>
 #include <string>
+
+#include "springopt/input_error.hpp"
 
 namespace springopt {
 
@@ -21,14 +24,6 @@ using Mat32 = Eigen::Matrix<double, 3, 2>;
 struct Pose {
   double y = 0.0;
   double theta = 0.0;
-};
-
-/// Thrown for anything wrong with the user's input (problem file, catalogue, CSV row,
-/// command-line value). The message names the source (file, JSON path or CSV row),
-/// the value and the rule it breaks; the CLI prints it and exits with code 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 }  // namespace springopt
