@@ -377,7 +377,7 @@ TensileTable parse_tensile_strength(const nlohmann::json& doc, const std::string
     const std::string path = "/materials/" + std::to_string(i);
     const JsonObject o(arr[i], where, path);
     o.allow_only({"material_id", "grade", "source", "density", "density_source", "Rm_MPa_vs_d_mm",
-                  "Rm_MPa_by_d_range_mm", "notes"});
+                  "Rm_MPa_by_d_range_mm", "notes", "Rm_lower_bound"});
     TensileEntry e;
     e.material_id = o.integer("material_id");
     if (e.material_id < 1) o.fail("material_id", "must be >= 1");
@@ -391,6 +391,15 @@ TensileTable parse_tensile_strength(const nlohmann::json& doc, const std::string
     if (e.density && e.density_source.empty())
       o.fail("density_source", "must name the source of a non-null density");
     e.notes = o.string("notes", "");
+    if (o.has("Rm_lower_bound")) {
+      const JsonObject lb = o.object("Rm_lower_bound");
+      lb.allow_only({"material_id", "reason"});
+      e.lower_bound_material_id = lb.integer("material_id");
+      e.lower_bound_reason = lb.string("reason");
+      if (e.lower_bound_material_id < 1 || e.lower_bound_material_id == e.material_id)
+        lb.fail("material_id", "must be another entry's material_id");
+      if (e.lower_bound_reason.empty()) lb.fail("reason", "must say why that grade bounds this one from below");
+    }
     const bool has_points = o.has("Rm_MPa_vs_d_mm"), has_ranges = o.has("Rm_MPa_by_d_range_mm");
     if (has_points && has_ranges)
       o.fail("Rm_MPa_by_d_range_mm", "give either Rm_MPa_vs_d_mm or Rm_MPa_by_d_range_mm, not both");
@@ -451,6 +460,8 @@ nlohmann::json to_json(const TensileTable& t) {
       j["Rm_MPa_vs_d_mm"] = nullptr;
     }
     j["notes"] = e.notes;
+    if (e.lower_bound_material_id)
+      j["Rm_lower_bound"] = {{"material_id", e.lower_bound_material_id}, {"reason", e.lower_bound_reason}};
     mats.push_back(j);
   }
   return {{"format", "springopt-tensile-strength/1"}, {"description", t.description}, {"materials", mats}};
@@ -699,6 +710,7 @@ std::vector<CheckResult> spring_checks(const Spring& s, int material_id, const M
 
   // 6. Shear stress against the allowable from R_m(d).
   std::optional<double> Rm;
+  bool Rm_is_lower_bound = false;  // then only a pass is certain
   std::string rm_text;
   if (Rm_override) {
     Rm = *Rm_override;
@@ -708,9 +720,17 @@ std::vector<CheckResult> spring_checks(const Spring& s, int material_id, const M
   } else {
     std::string why;
     const auto ts = tensile_strength(*entry, d, &why);
+    const TensileEntry* lower = entry->lower_bound_material_id ? table.find(entry->lower_bound_material_id) : nullptr;
+    std::string lwhy;
+    const auto lts = !ts && lower ? tensile_strength(*lower, d, &lwhy) : std::nullopt;
     if (ts) {
       Rm = ts->min;
       rm_text = format("R_m,min = %.4g MPa (R_m,max %.4g) at d = %g mm: ", mpa(ts->min), mpa(ts->max), mm(d)) + why;
+    } else if (lts) {
+      Rm = lts->min;
+      Rm_is_lower_bound = true;
+      rm_text = why + format("; LOWER BOUND R_m >= %.4g MPa from %s at d = %g mm (", mpa(lts->min), lower->grade.c_str(), mm(d)) +
+                entry->lower_bound_reason + "): a pass is certain, a value above the allowable is not_evaluable";
     } else {
       rm_text = why;
     }
@@ -720,7 +740,7 @@ std::vector<CheckResult> spring_checks(const Spring& s, int material_id, const M
   const std::string k_text = format("k = (w + 0.5)/(w - 0.75) = %.5g", k);
   auto stress_check = [&](const char* name, double value, double fraction, std::string basis) {
     basis += "; " + rm_text;
-    if (!Rm || !std::isfinite(value)) {
+    if (!Rm || !std::isfinite(value) || (Rm_is_lower_bound && !(value <= fraction * *Rm))) {
       not_evaluable(name, value, "Pa", "<=", basis);
     } else {
       add(name, value, fraction * *Rm, "Pa", "<=", basis + format("; allowable %.3g R_m = %.4g MPa", fraction, mpa(fraction * *Rm)));

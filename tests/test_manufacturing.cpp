@@ -112,6 +112,33 @@ TEST(Manufacturing, BergstraesserFactorAndTheENStress) {
   EXPECT_EQ(en.status, Status::pass);
 }
 
+TEST(Manufacturing, ALowerBoundGradeDecidesOnlyAPass) {
+  // Material 4 has no rows but is bounded below by material 1 (R_m,min 1700 MPa at d = 3 mm,
+  // by hand above): allowable 0.5 R_m = 850 MPa for the EN shear stress.
+  nlohmann::json doc = small_table();
+  doc["materials"].push_back(nlohmann::json::parse(R"({"material_id": 4, "grade": "H", "source": "test",
+      "density": null, "Rm_MPa_vs_d_mm": null, "Rm_lower_bound": {"material_id": 1, "reason": "H > P by test"}})"));
+  const TensileTable t = parse_tensile_strength(doc, "<memory>");
+  EXPECT_EQ(parse_tensile_strength(to_json(t), "<memory>").find(4)->lower_bound_material_id, 1);  // round trip
+  const Spring s = paper_spring(10, 1, 0.015, 0.0015);
+  MakerOptions o;
+  // 100 N: tau_k = 321.2 MPa <= 850 MPa: a certain pass, limit from the bound.
+  const CheckResult low = get(spring_checks(s, 4, o, t, straight_loads(s, 0.06, 100.0)), "shear_stress_en");
+  EXPECT_EQ(low.status, Status::pass);
+  EXPECT_NEAR(low.limit, 850e6, kRoundOff * 850e6);
+  EXPECT_TRUE(contains(low.basis, "LOWER BOUND")) << low.basis;
+  // 300 N: tau_k = 963.5 MPa > 850 MPa: the true R_m of H might still allow it, so undecided.
+  const CheckResult high = get(spring_checks(s, 4, o, t, straight_loads(s, 0.06, 300.0)), "shear_stress_en");
+  EXPECT_EQ(high.status, Status::not_evaluable);
+  // Without the bound the same entry has no data at all.
+  EXPECT_EQ(get(spring_checks(s, 3, o, t, straight_loads(s, 0.06, 100.0)), "shear_stress_en").status,
+            Status::not_evaluable);
+  // The bound must name another entry, with a reason.
+  nlohmann::json self = small_table();
+  self["materials"][2]["Rm_lower_bound"] = {{"material_id", 3}, {"reason", "x"}};
+  EXPECT_TRUE(contains(input_error_of([&] { parse_tensile_strength(self, "<memory>"); }), "must be another entry"));
+}
+
 TEST(Manufacturing, SolidLengthGapsAndPitchByHand) {
   const Spring s = paper_spring(10, 1, 0.015, 0.0015);  // d = 3 mm, D = 30 mm, L0 = 105 mm
   MakerOptions ground;
@@ -309,7 +336,7 @@ TEST(Manufacturing, TensileFileValidation) {
                      "t.json: /materials/0/source: value \"\": must not be empty (every number needs its source)");
   expect_input_error(with([](auto& j) { j["materials"][2]["Rm"] = 3; }),
                      "t.json: /materials/2/Rm: value 3: unknown key \"Rm\" (allowed: material_id, grade, source, "
-                     "density, density_source, Rm_MPa_vs_d_mm, Rm_MPa_by_d_range_mm, notes)");
+                     "density, density_source, Rm_MPa_vs_d_mm, Rm_MPa_by_d_range_mm, notes, Rm_lower_bound)");
   expect_input_error(with([](auto& j) { j["materials"][0]["density"] = 0; }),
                      "t.json: /materials/0/density: value 0: must be > 0");
 }

@@ -560,7 +560,7 @@ std::vector<StockItem> shipped(const std::string& file) {
 TEST(VendorList, TheShippedVendorExampleLoadsAsIsInBothLayouts) {
   const auto a = shipped("vendor-example-stock.csv");
   const auto b = shipped("vendor-example-stock-semicolon.csv");
-  ASSERT_EQ(a.size(), 30u);
+  ASSERT_EQ(a.size(), 36u);
   ASSERT_EQ(b.size(), a.size());
   int fractional = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {

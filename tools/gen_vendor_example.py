@@ -34,6 +34,15 @@ rows = [
   ("CuBe2", 2.5, 40, 10, 105, "closed and ground", "age hardened", 16.20, 10),
   ("CuBe2", 3.0, 50, 25, 110, "closed and ground", "age hardened", 19.40, 4),
   ("EN 10270-1 SH", 2.0, 40, 10, 105, "closed and ground", "zinc plated", 3.30, 170),
+  # Thin wire and few coils, the kind that stays clear of solid over the paper's joint
+  # workspace (docs/CATALOGUES.md): added after the default constraints landed, when every
+  # part above turned out to go solid in it. Invented like the rest.
+  ("EN 10270-1 SH", 0.8, 15, 6, 105, "closed and ground", "zinc plated", 1.45, 800),
+  ("EN 10270-1 SH", 1.0, 15, 5, 105, "closed and ground", "zinc plated", 1.60, 650),
+  ("EN 10270-1 SH", 1.0, 20, 8, 105, "closed and ground", "zinc plated", 1.75, 540),
+  ("EN 10270-1 DH", 1.0, 25, 6, 105, "closed & ground", "shot peened", 2.40, 300),
+  ("EN 10270-1 DH", 1.2, 20, 5, 105, "closed & ground", "shot peened", 2.55, 220),
+  ("EN 10270-3 1.4310", 1.0, 20, 6, 105, "closed and ground", "passivated", 3.90, 260),
 ]
 WRONG = 29  # 0-based index of the row whose published rate is deliberately wrong (a decimal slip, x10)
 def sig3(x):

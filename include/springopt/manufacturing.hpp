@@ -100,6 +100,12 @@ struct TensileEntry {
   std::vector<Point> points;  ///< kind == points: strictly increasing d
   std::vector<Range> ranges;  ///< kind == ranges: increasing, non-overlapping
   std::string notes;
+  /// A grade of the same standard whose R_m is never higher at the same d (EN 10270-1
+  /// orders SL < SM < SH and DM < DH by tensile strength), used as a lower bound where this
+  /// entry has no row for d: a stress check that passes with it passes; one that does not
+  /// stays not_evaluable. 0 = none.
+  int lower_bound_material_id = 0;
+  std::string lower_bound_reason;
 };
 
 struct TensileTable {
