@@ -160,6 +160,13 @@ if(SPRINGOPT_BUILD_BENCH)
   endforeach()
 endif()
 
+# The Python module (python/, docs/PYTHON.md): ON, OFF, or AUTO = with the tests when
+# pybind11 and the Python headers are found.
+set(SPRINGOPT_PYTHON AUTO CACHE STRING "Build the Python module: ON, OFF or AUTO (with the tests, if pybind11 is found)")
+if(SPRINGOPT_PYTHON STREQUAL "ON" OR (SPRINGOPT_PYTHON STREQUAL "AUTO" AND SPRINGOPT_BUILD_TESTS))
+  add_subdirectory(python)
+endif()
+
 # cmake --install, springoptConfig.cmake, springopt.pc, springopt/version.hpp (and the
 # consumer test when the tests are built): cmake/springoptInstall.cmake.
 include(cmake/springoptInstall.cmake)

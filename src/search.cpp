@@ -170,14 +170,15 @@ int thread_count(int requested, std::size_t work) {
 
 // Adds the designs not yet evaluated; returns the indices of all of `designs` in out.
 std::vector<std::size_t> add_designs(const Problem& p, const std::vector<Design>& designs, int threads,
-                                     bool progress, SearchOutcome* out, std::map<std::string, std::size_t>* seen) {
+                                     bool progress, SearchOutcome* out, std::map<std::string, std::size_t>* seen,
+                                     const std::function<bool()>& cancel = {}) {
   std::vector<Design> fresh;
   std::set<std::string> fresh_keys;
   for (const Design& d : designs) {
     const std::string key = design_key(d);
     if (!seen->count(key) && fresh_keys.insert(key).second) fresh.push_back(d);
   }
-  std::vector<Evaluation> evs = evaluate_designs(p, fresh, threads, progress);
+  std::vector<Evaluation> evs = evaluate_designs(p, fresh, threads, progress, cancel);
   for (Evaluation& e : evs) {
     (*seen)[design_key(e.design)] = out->evaluations.size();
     out->evaluations.push_back(std::move(e));
@@ -457,7 +458,7 @@ void run_nlopt(const Problem& p, const SearchSpec& s, const RunOptions& o, Searc
           d.r = r;
           if (r < R) snap.push_back(d);
         }
-    no.snapped = add_designs(p, snap, o.threads > 0 ? o.threads : s.threads, o.progress, out, seen);
+    no.snapped = add_designs(p, snap, o.threads > 0 ? o.threads : s.threads, o.progress, out, seen, o.cancel);
     candidates->insert(candidates->end(), no.snapped.begin(), no.snapped.end());
     out->nlopt.push_back(no);
   }
@@ -671,6 +672,11 @@ SearchSpec parse_search(const Problem& p) {
 
 std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Design>& designs, int threads,
                                          bool progress) {
+  return evaluate_designs(p, designs, threads, progress, {});
+}
+
+std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Design>& designs, int threads,
+                                         bool progress, const std::function<bool()>& cancel) {
   for (std::size_t i = 0; i < designs.size(); ++i)  // validate all before any work
     make_spring(p, designs[i], "design " + std::to_string(i) + (designs[i].part.empty() ? "" : " (part " + designs[i].part + ")"));
   std::vector<Evaluation> out(designs.size());
@@ -684,6 +690,7 @@ std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Des
       const std::size_t i = next++;
       if (i >= designs.size() || failed) return;
       try {
+        if (cancel && cancel()) throw Cancelled();
         out[i] = evaluate_design(p, designs[i]);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
@@ -774,12 +781,12 @@ SearchOutcome run_search(const Problem& p, const SearchSpec& s, const RunOptions
   };
   if (s.method == Method::enumerate) {
     const std::vector<Design> all = shard(s.kind == SpaceKind::stock ? designs_of(s.stock) : expand(s.series));
-    candidates = add_designs(p, all, threads, o.progress, &out, &seen);
+    candidates = add_designs(p, all, threads, o.progress, &out, &seen, o.cancel);
     out.stages.push_back({"all", candidates, {}});
   } else if (s.method == Method::staged) {
     std::optional<Design> prev;
     for (const Stage& st : s.stages) {
-      const std::vector<std::size_t> idx = add_designs(p, stage_designs(s, st, prev, p), threads, o.progress, &out, &seen);
+      const std::vector<std::size_t> idx = add_designs(p, stage_designs(s, st, prev, p), threads, o.progress, &out, &seen, o.cancel);
       out.admissible.assign(out.evaluations.size(), false);
       for (std::size_t i = 0; i < out.evaluations.size(); ++i) out.admissible[i] = admissible(s, out.evaluations[i]);
       const StageOutcome so = make_stage(s, out, st.name, idx);
@@ -792,7 +799,7 @@ SearchOutcome run_search(const Problem& p, const SearchSpec& s, const RunOptions
     }
   } else if (s.method == Method::nsga2) {
     candidates = run_nsga2(s, o, &out, [&](const std::vector<Design>& ds) {
-      return add_designs(p, ds, threads, false, &out, &seen);
+      return add_designs(p, ds, threads, false, &out, &seen, o.cancel);
     });
     out.stages.push_back({"nsga2", candidates, {}});
   } else {

@@ -3,7 +3,8 @@
 set -euo pipefail
 pkgs=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libgsl-dev nlohmann-json3-dev
       libgtest-dev libbenchmark-dev gnuplot-nox parallel
-      libpagmo-dev)
+      libpagmo-dev
+      pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -123,6 +124,16 @@ struct RunOptions {
   bool progress = false;  ///< progress bar on stderr
   int shard_index = 0;    ///< evaluate only designs with index % shard_count == shard_index
   int shard_count = 1;
+  /// Cancel hook (e.g. Ctrl-C in the Python module): polled by every worker before each
+  /// evaluation of an enumeration, a stage, an NSGA-II batch or NLopt's snapping, on the
+  /// calling thread as well; when it returns true the run stops and throws Cancelled.
+  /// Must be thread-safe. Empty: never cancelled.
+  std::function<bool()> cancel;
+};
+
+/// Thrown by run_search (and evaluate_designs) when RunOptions::cancel returned true.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 /// Evaluates the designs in parallel. The result is in input order and identical for any
@@ -130,6 +141,9 @@ struct RunOptions {
 /// stops the others and is rethrown.
 std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Design>& designs,
                                          int threads, bool progress);
+/// The same with a cancel hook (RunOptions::cancel; empty: never cancelled).
+std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Design>& designs,
+                                         int threads, bool progress, const std::function<bool()>& cancel);
 
 struct StageOutcome {
   std::string name;
