@@ -63,6 +63,9 @@ struct NloptSpec {
   int max_evals_global = 200;
   int max_evals_local = 100;
   double xtol_rel = 1e-4;
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// Seeded NSGA-II over a product or stock space (pagmo2; docs/SEARCH.md, "NSGA-II"). The
@@ -73,6 +76,9 @@ struct Nsga2Spec {
   int max_generations = 200;
   unsigned seed = 1;
   double cr = 0.95, eta_c = 10.0, m = 0.25, eta_m = 20.0;  ///< pagmo::nsga2 operators
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 struct Objective {
@@ -129,6 +135,9 @@ struct RunOptions {
   /// calling thread as well; when it returns true the run stops and throws Cancelled.
   /// Must be thread-safe. Empty: never cancelled.
   std::function<bool()> cancel;
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// Thrown by run_search (and evaluate_designs) when RunOptions::cancel returned true.
