@@ -38,7 +38,8 @@ def test_stub_and_module_name_the_same_things(springopt):
             continue  # InputError: its members are ValueError's
         have = {n for n in dir(getattr(springopt, cls)) if not n.startswith("_")}
         assert names - have - {"__init__", "__getattr__", "__bool__"} == set(), cls
-        assert have - names == set(), cls
+        # A new figure (src/figures.cpp) is a new Evaluation attribute: add it to python/springopt.pyi.
+        assert have - names == set(), f"springopt.{cls} has these, python/springopt.pyi does not"
 
 
 def test_docstrings_give_units_and_equations(springopt):
