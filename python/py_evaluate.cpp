@@ -60,7 +60,7 @@ pyb::array view(const std::shared_ptr<MapColumns>& cols, const std::vector<T>& d
   auto* keep = new std::shared_ptr<MapColumns>(cols);
   pyb::capsule owner(keep, [](void* p) { delete static_cast<std::shared_ptr<MapColumns>*>(p); });
   const pyb::ssize_t s = sizeof(T);
-  const pyb::dtype type = as_bool ? pyb::dtype("bool") : pyb::dtype::of<T>();  // numpy's bool is one byte
+  const pyb::dtype type = as_bool ? pyb::dtype::of<bool>() : pyb::dtype::of<T>();  // numpy's bool is one byte
   return pyb::array(type, {rows, ncols}, {ncols * s, s}, data.data(), owner);
 }
 

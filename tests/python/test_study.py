@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from conftest import PAPER_DESIGN, SOURCE, cli_json, run_cli, without_timings
+from conftest import PAPER_DESIGN, SOURCE, run_cli, without_timings
 
 STOCK = str(SOURCE / "problems" / "example-stock.json")
 FULL = str(SOURCE / "problems" / "zhang2020-full.json")
@@ -93,3 +93,35 @@ def test_sigint_raises_keyboard_interrupt(springopt):
         springopt.run_study(p, threads=2)
     assert time.monotonic() - t0 < 5.5
     t.join()
+
+
+@pytest.mark.slow
+def test_the_gil_is_released_while_an_evaluation_computes(springopt, paper):
+    # A Python thread counts while one long evaluate() runs (a fine workspace grid: about
+    # 1 s). With the GIL held it could run only at the call's switch points (entry and
+    # exit: a few switch intervals of 5 ms); released, it runs alongside the computation.
+    # Measured on the shared machine: share 0.7-0.9 released, 0.01 held (a build without
+    # the release). The bound: a quarter of its free-running count over the call's time.
+    import threading
+    paper.model.workspace.ny, paper.model.workspace.ntheta = 400, 1024
+    paper.model.workspace.area_rel_tol = 1e-8
+    count, stop = [0], threading.Event()
+
+    def counter():
+        while not stop.is_set():
+            count[0] += 1
+
+    t = threading.Thread(target=counter)
+    t.start()
+    try:
+        time.sleep(0.2)
+        c0, t0 = count[0], time.monotonic()
+        time.sleep(0.2)
+        rate = (count[0] - c0) / (time.monotonic() - t0)  # counts per second, free running
+        before, t0 = count[0], time.monotonic()
+        springopt.evaluate(paper, PAPER_DESIGN)
+        share = (count[0] - before) / (rate * (time.monotonic() - t0))
+    finally:
+        stop.set()
+        t.join()
+    assert share > 0.25
