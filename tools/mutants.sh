@@ -82,6 +82,10 @@ m = re.search(r'set\(SPRINGOPT_SLOW_TESTS((?:\s*"[^"]*")+)\s*\)', text)
 print("".join(re.findall(r'"([^"]*)"', m.group(1))))
 EOF
 )"
+# The hostile-input table only runs the unmutated CLI (through SPRINGOPT_CLI), so it cannot
+# kill a mutant; it is left out, as it takes minutes and its 10 s hang limit misfires on a
+# loaded machine.
+skip="Hostile.*"
 quick="Spring.*:FractionalCoils.*:Joint.*:StiffnessIndex.*:Oracle.*:BeamFE.*:Workspace.*:WorkspaceStats.*:Select.*:ParseSelection.*:Dominates.*:NonDominatedFront.*:NonDominatedRanks.*:CrowdingDistance.*:SearchRules.*:Manufacturing.*:Figure*"
 
 # One test program from the library objects, `$1` replacing its unmutated twin.
@@ -104,7 +108,7 @@ run() {
 }
 
 link "" || { echo "the unmutated test program does not link: $work/link.log" >&2; exit 1; }
-run "*" >/dev/null || { echo "the unmutated tests fail: $work/run.log" >&2; exit 1; }
+run "*-$skip" >/dev/null || { echo "the unmutated tests fail: $work/run.log" >&2; exit 1; }
 echo "unmutated tests pass"
 
 report="$work/report.md"
@@ -132,9 +136,9 @@ EOF
     outcome="stillborn"; stillborn=$((stillborn + 1))
   elif ! first="$(run "$quick")"; then
     outcome="killed"; killed=$((killed + 1))
-  elif ! first="$(run "*-$quick:$slow")"; then
+  elif ! first="$(run "*-$quick:$slow:$skip")"; then
     outcome="killed"; killed=$((killed + 1))
-  elif ! first="$(run "$slow")"; then
+  elif ! first="$(run "$slow-$skip")"; then
     outcome="killed (slow)"; killed=$((killed + 1))
   else
     outcome="SURVIVED"; survived=$((survived + 1)); first=""
