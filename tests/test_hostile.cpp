@@ -121,6 +121,10 @@ std::vector<Case> load_table() {
       ADD_FAILURE() << kTable << ":" << line << ": expected 5 tab-separated fields, got " << f.size();
       continue;
     }
+    if (f[1] != "0" && f[1] != "2") {
+      ADD_FAILURE() << kTable << ":" << line << ": exit must be 0 or 2, not \"" << f[1] << "\"";
+      continue;
+    }
     out.push_back({line, f[0], f[1], f[2], f[3], f[4]});
   }
   return out;
@@ -179,8 +183,7 @@ class Sweep {
     if (code == 137 || code == 124 || wall >= 10.0) return "hang (killed after 10 s)";
     if (code > 128 || code < 0) return "crash (exit " + std::to_string(code) + "): " + first_line(err);
     if (code == 1) return "internal error (exit 1): " + first_line(err);
-    const std::string expect = c.expect == "2?" ? "2" : c.expect;
-    if (expect == "0") {
+    if (c.expect == "0") {
       if (code != 0) return "valid input refused (exit " + std::to_string(code) + "): " + first_line(err);
       for (const auto& e : fs::recursive_directory_iterator(out_dir))
         if (e.is_regular_file() && (e.path().extension() == ".json" || e.path().extension() == ".csv") &&
@@ -240,7 +243,7 @@ class Sweep {
         return file.string();
       } else if (verb == "sparse") {  // a file of that many bytes (a hole), for the size limit
         sparse = std::stol(arg);
-      } else if (verb == "set" || verb == "del" || verb == "csv") {
+      } else if (verb == "set" || verb == "del" || verb == "csv" || verb == "materials" || verb == "tensile") {
         if (doc.is_null()) doc = json::parse(base_text);
         if (verb == "del") {
           const json::json_pointer ptr(arg);
@@ -249,6 +252,11 @@ class Sweep {
           const fs::path csv = work / (c.id + ".csv");
           write_file(csv, expand(arg));
           doc["search"]["space"]["file"] = csv.filename().string();
+        } else if (verb == "materials" || verb == "tensile") {  // a catalogue file beside the problem
+          const fs::path cat = work / (c.id + "-" + verb + ".json");
+          write_file(cat, expand(arg));
+          if (verb == "materials") doc["materials"] = json{{"catalog", cat.filename().string()}};
+          else doc["checks"]["tensile_catalog"] = cat.filename().string();
         } else {
           const auto sp2 = arg.find(' ');
           const std::string ptr = arg.substr(0, sp2), value = expand(arg.substr(sp2 + 1));
@@ -284,16 +292,15 @@ TEST(Hostile, EveryCaseOfTheTableEndsAsItSays) {
   const char* summary = std::getenv("SPRINGOPT_HOSTILE_SUMMARY");
   std::ofstream sum;
   if (summary && *summary) sum.open(summary);
+  // SPRINGOPT_HOSTILE_ONLY=TEXT runs only the cases whose id contains TEXT (for iterating).
+  const char* only = std::getenv("SPRINGOPT_HOSTILE_ONLY");
   std::map<std::string, int> seen;
   for (const Case& c : cases) {
     EXPECT_EQ(seen[c.id]++, 0) << kTable << ":" << c.line << ": duplicate id " << c.id;
+    if (only && *only && c.id.find(only) == std::string::npos) continue;
     const std::string problem = sweep.run(c);
     if (sum.is_open()) {
       sum << c.id << '\t' << c.expect << '\t' << (problem.empty() ? "ok" : problem) << '\n';
-      continue;
-    }
-    if (c.expect == "2?") {  // open: owned by another change (README.md); shown, not asserted
-      std::printf("open case %s: %s\n", c.id.c_str(), problem.empty() ? "now passes: make its exit 2" : problem.c_str());
       continue;
     }
     EXPECT_EQ(problem, "") << kTable << ":" << c.line << ": " << c.id << ": springopt " << c.command;
