@@ -37,4 +37,27 @@ Violation spring_violation(double n, double R, double r, double H0) {
   return {};
 }
 
+std::string modulus_rule(double E) {
+  return range_rule(E, kModulusMin, kModulusMax, "Pa",
+                    "from below the plastics springs are made of to diamond; a modulus in MPa or GPa is outside");
+}
+
+std::string shear_modulus_rule(double G, double E) {
+  if (G >= kShearRatioMin * E && G <= kShearRatioMax * E) return "";
+  return "must be in [E/4, E] = [" + g(kShearRatioMin * E) + ", " + g(kShearRatioMax * E) +
+         "] Pa for E = " + g(E) + " Pa (Poisson's ratio E/(2G) - 1 = " + g(E / (2.0 * G) - 1.0) +
+         " must be in [-0.5, 1]; a G in another unit than E is outside)";
+}
+
+std::string density_rule(double density) {
+  return range_rule(density, kDensityMin, kDensityMax, "kg/m^3",
+                    "from below polypropylene to above osmium, the densest element; g/cm^3 is outside");
+}
+
+std::string tensile_strength_rule(double Rm) {
+  if (Rm >= kTensileMin && Rm <= kTensileMax) return "";
+  return "tensile strength must be in [" + g(kTensileMin / 1e6) + ", " + g(kTensileMax / 1e6) +
+         "] MPa (from plastics to 2.5 times the strongest steel wire; a value in Pa or GPa is outside)";
+}
+
 }  // namespace springopt::bounds

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "springopt/bounds.hpp"
 #include "springopt/json_util.hpp"
 
 namespace springopt {
@@ -363,6 +364,14 @@ std::array<double, 4> read_row(const nlohmann::json& row, std::size_t count, con
   return v;
 }
 
+// Rm_min and Rm_max [MPa] of a row within the material bounds (bounds.hpp).
+void check_tensile(double lo_MPa, double hi_MPa, const std::string& where, const std::string& path,
+                   const nlohmann::json& row) {
+  for (const double v : {lo_MPa, hi_MPa})
+    if (const std::string rule = bounds::tensile_strength_rule(v * 1e6); !rule.empty())
+      fail_at(where, path, row, format("Rm %g MPa: ", v) + rule);
+}
+
 }  // namespace
 
 TensileTable parse_tensile_strength(const nlohmann::json& doc, const std::string& where) {
@@ -389,6 +398,8 @@ TensileTable parse_tensile_strength(const nlohmann::json& doc, const std::string
     e.source = o.string("source");
     if (e.source.empty()) o.fail("source", "must not be empty (every number needs its source)");
     if (o.has("density")) e.density = o.positive("density");
+    if (e.density)
+      if (const std::string rule = bounds::density_rule(*e.density); !rule.empty()) o.fail("density", rule);
     e.density_source = o.string("density_source", "");
     if (e.density && e.density_source.empty())
       o.fail("density_source", "must name the source of a non-null density");
@@ -405,6 +416,7 @@ TensileTable parse_tensile_strength(const nlohmann::json& doc, const std::string
         const std::string rp = o.path_of("Rm_MPa_vs_d_mm") + "/" + std::to_string(r);
         const auto v = read_row(rows[r], 3, where, rp, "[d_mm, Rm_min_MPa, Rm_max_MPa]");
         if (v[1] > v[2]) fail_at(where, rp, rows[r], "Rm_min must not exceed Rm_max");
+        check_tensile(v[1], v[2], where, rp, rows[r]);
         if (!e.points.empty() && !(v[0] > e.points.back().d_mm))
           fail_at(where, rp, rows[r], "diameters must increase strictly from row to row");
         e.points.push_back({v[0], v[1], v[2]});
@@ -421,6 +433,7 @@ TensileTable parse_tensile_strength(const nlohmann::json& doc, const std::string
         const auto v = read_row(rows[r], 4, where, rp, "[d_lo_mm, d_hi_mm, Rm_min_MPa, Rm_max_MPa]");
         if (!(v[0] < v[1])) fail_at(where, rp, rows[r], "d_lo must be below d_hi");
         if (v[2] > v[3]) fail_at(where, rp, rows[r], "Rm_min must not exceed Rm_max");
+        check_tensile(v[2], v[3], where, rp, rows[r]);
         if (!e.ranges.empty() && v[0] < e.ranges.back().d_hi_mm)
           fail_at(where, rp, rows[r], "ranges must increase and not overlap (d_lo below the previous d_hi)");
         e.ranges.push_back({v[0], v[1], v[2], v[3]});

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "springopt/bounds.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/types.hpp"
 
@@ -34,8 +35,12 @@ std::vector<Material> parse_materials(const nlohmann::json& array, const std::st
     m.standard = o.string("standard", "");
     o.string("density_source", "");
     m.E = o.positive("E");
+    if (const std::string rule = bounds::modulus_rule(m.E); !rule.empty()) o.fail("E", rule);
     m.G = o.positive("G");
+    if (const std::string rule = bounds::shear_modulus_rule(m.G, m.E); !rule.empty()) o.fail("G", rule);
     if (o.has("density")) m.density = o.positive("density");
+    if (m.density)
+      if (const std::string rule = bounds::density_rule(*m.density); !rule.empty()) o.fail("density", rule);
     // Tensile-strength data (EN 10270 tables) are read by the later checks layer; here
     // only their shape is checked.
     if (o.has("tensile_strength") && !o.at("tensile_strength").is_object() &&

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "springopt/catalogue.hpp"
+#include "springopt/bounds.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/units.hpp"
 #include "stock_columns.hpp"
@@ -415,7 +416,12 @@ class Reader {
       }
     }
     if (const auto L0 = length(r, col(Quantity::L0), true, Dimension::free_length)) d.H0 = *L0;
-    if (const auto Rm = positive(r, col(Quantity::Rm), false)) out->Rm = d.Rm = *Rm;
+    if (const auto Rm = positive(r, col(Quantity::Rm), false)) {
+      if (const std::string rule = bounds::tensile_strength_rule(*Rm); !rule.empty())
+        add(r.line, cols_[col(Quantity::Rm)].header, r.fields[col(Quantity::Rm)], rule);
+      else
+        out->Rm = d.Rm = *Rm;
+    }
     if (const int f = col(Quantity::end_type); f >= 0) {
       if (const auto e = stock::end_type_of(r.fields[f])) out->end_type = vendor->end_type = *e;
       else add(r.line, cols_[f].header, r.fields[f], std::string("must be one of ") + stock::end_type_spellings());

@@ -4,9 +4,12 @@
 // would catch.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "springopt/bounds.hpp"
 #include "springopt/digest.hpp"
@@ -140,6 +143,42 @@ TEST(Bounds, ProblemQuantitiesAreBoundedWithReasons) {
   EXPECT_THROW_MSG(make_spring(p, parse_design("n=1e8,material=4,R=0.015,r=0.0015")),
                    "--design: n=100000000: must be in [1, 10000] active coils (EN 15800: L0 <= 630 mm holds at most "
                    "9000 coils of its thinnest wire)");
+}
+
+// Bugs caught: a bound written with < where <= is meant (a material at the bound refused),
+// a bound that lets NaN through, G checked against a constant instead of E, the MPa/Pa
+// conversion of Rm applied twice or not at all.
+TEST(Bounds, MaterialBoundsIncludeTheirEndsAndRefuseUnitSlipsAndNaN) {
+  const double nan = std::nan("");
+  EXPECT_EQ(bounds::modulus_rule(1e9), "");
+  EXPECT_EQ(bounds::modulus_rule(1.2e12), "");
+  EXPECT_NE(bounds::modulus_rule(std::nextafter(1e9, 0.0)), "");
+  EXPECT_NE(bounds::modulus_rule(206.0), "");  // GPa written as Pa
+  EXPECT_NE(bounds::modulus_rule(nan), "");
+  // G in [E/4, E]: every material of the paper's Table 2 (beryllium bronze: G/E = 0.325).
+  for (const auto& [E, G] : std::vector<std::pair<double, double>>{
+           {206e9, 78.5e9}, {185e9, 70e9}, {195e9, 73e9}, {93.1e9, 40.2e9}, {129.4e9, 42.1e9}, {195e9, 81.5e9}})
+    EXPECT_EQ(bounds::shear_modulus_rule(G, E), "") << E << " " << G;
+  EXPECT_EQ(bounds::shear_modulus_rule(50e9, 200e9), "");
+  EXPECT_EQ(bounds::shear_modulus_rule(200e9, 200e9), "");
+  EXPECT_NE(bounds::shear_modulus_rule(std::nextafter(50e9, 0.0), 200e9), "");
+  EXPECT_NE(bounds::shear_modulus_rule(78.5e6, 206e9), "");  // G in kPa beside E in Pa
+  EXPECT_NE(bounds::shear_modulus_rule(nan, 206e9), "");
+  EXPECT_EQ(bounds::shear_modulus_rule(20e9, 93.1e9),
+            "must be in [E/4, E] = [2.3275e+10, 9.31e+10] Pa for E = 9.31e+10 Pa (Poisson's ratio E/(2G) - 1 = 1.3275 "
+            "must be in [-0.5, 1]; a G in another unit than E is outside)");
+  EXPECT_EQ(bounds::density_rule(500.0), "");
+  EXPECT_EQ(bounds::density_rule(25000.0), "");
+  EXPECT_NE(bounds::density_rule(7.85), "");  // g/cm^3
+  EXPECT_NE(bounds::density_rule(nan), "");
+  // Rm in Pa; the rule quotes MPa.
+  EXPECT_EQ(bounds::tensile_strength_rule(50e6), "");
+  EXPECT_EQ(bounds::tensile_strength_rule(10e9), "");
+  EXPECT_EQ(bounds::tensile_strength_rule(2000e6), "");
+  EXPECT_NE(bounds::tensile_strength_rule(2000.0), "");   // MPa taken as Pa
+  EXPECT_NE(bounds::tensile_strength_rule(2000e12), "");  // Pa in an MPa column
+  EXPECT_NE(bounds::tensile_strength_rule(nan), "");
+  EXPECT_NE(bounds::tensile_strength_rule(2.0).find("must be in [50, 10000] MPa"), std::string::npos);
 }
 
 // ---- Digests -------------------------------------------------------------------------------

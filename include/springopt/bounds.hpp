@@ -16,6 +16,18 @@
 // Forces: tensions and wrench forces within 1e6 N, moments within 1e6 N·m (1 MN is the
 // breaking load of a 40 mm steel wire rope, far beyond any cable of such a joint).
 // Cable: E_c <= 1.2e12 Pa (diamond, the stiffest material), A_c <= 1e-2 m² (a 113 mm bar).
+// Materials (a materials catalogue or a problem's /materials, the tensile-strength table,
+// a stock row's Rm). A unit slip (MPa or GPa written as Pa, g/cm³ as kg/m³) is a factor of
+// at least 1000, so each range is wide around every spring material and still catches it:
+//   E in [1e9, 1.2e12] Pa: from below the plastics springs are made of (polyamide, POM:
+//     2-3 GPa) to diamond, the stiffest material;
+//   G in [E/4, E]: ν = E/(2G) - 1 within [-0.5, 1], wider than the isotropic metals'
+//     0.25-0.35 because drawn wire is textured (the paper's beryllium bronze, E 129.4 GPa,
+//     G 42.1 GPa, gives ν = 0.54); a G in another unit than E is outside;
+//   density in [500, 25000] kg/m³: from below polypropylene (900) to above osmium (22,590),
+//     the densest element;
+//   Rm in [50, 10000] MPa: from plastics (POM about 65 MPa) to 2.5 times the strongest
+//     steel wire (fine patented wire, about 4 GPa).
 #pragma once
 
 #include <string>
@@ -33,6 +45,10 @@ constexpr double kForceMax = 1e6;         // [N] tensions, wrench forces
 constexpr double kMomentMax = 1e6;        // [N m]
 constexpr double kCableModulusMax = 1.2e12;  // [Pa]
 constexpr double kCableAreaMax = 1e-2;       // [m^2]
+constexpr double kModulusMin = 1e9, kModulusMax = 1.2e12;     // [Pa] E
+constexpr double kShearRatioMin = 0.25, kShearRatioMax = 1.0;  // G / E
+constexpr double kDensityMin = 500.0, kDensityMax = 25000.0;   // [kg/m^3]
+constexpr double kTensileMin = 5e7, kTensileMax = 1e10;        // [Pa] Rm
 
 /// The first bound a spring (n active coils, radii R, r [m], free height H0 [m]) breaks:
 /// {key, rule} with key one of "n", "R", "r", "H0", or {"", ""} if none. NaN breaks every
@@ -45,5 +61,13 @@ Violation spring_violation(double n, double R, double r, double H0);
 
 /// "" if lo <= v <= hi, else the rule "must be in [lo, hi] UNIT (REASON)"; NaN fails.
 std::string range_rule(double v, double lo, double hi, const char* unit, const char* reason);
+
+/// Material bounds (above): "" if the value is inside, else the rule it breaks, for a
+/// message that already names the file, the path and the value. Arguments in SI: E and G
+/// [Pa], density [kg/m^3], Rm [Pa] (the rule quotes Rm's bound in MPa). NaN fails.
+std::string modulus_rule(double E);
+std::string shear_modulus_rule(double G, double E);
+std::string density_rule(double density);
+std::string tensile_strength_rule(double Rm);
 
 }  // namespace springopt::bounds
