@@ -38,6 +38,12 @@ class Checker {
     if (!(v.is_object() || (optional && v.is_null()))) fail(path + "/" + key, v, "must be a JSON object");
     return v;
   }
+  // A member that must be present, as a JSON object or null (selected, runner_up, ...).
+  const json& object_or_null(const json& o, const std::string& path, const char* key) const {
+    const json& v = member(o, path, key);
+    if (!(v.is_object() || v.is_null())) fail(path + "/" + key, v, "must be a JSON object or null");
+    return v;
+  }
   const json& array(const json& o, const std::string& path, const char* key) const {
     const json& v = member(o, path, key);
     if (!v.is_array()) fail(path + "/" + key, v, "must be a JSON array");
@@ -114,14 +120,37 @@ class Checker {
     const json& x = object(e, at, "extremes");
     for (const char* k : {"y_feasible_min", "max_compression_force", "max_tension"}) number(x, at + "/extremes", k, true);
     if (e.contains("loads")) loads(e.at("loads"), at + "/loads");
-    if (e.contains("checks")) checks(object(e, at, "checks"), at + "/checks");
+    checks(object(e, at, "checks"), at + "/checks");
+    if (e.contains("vendor_checks")) checks(object(e, at, "vendor_checks"), at + "/vendor_checks");
+    if (e.contains("tolerance")) tolerance(object(e, at, "tolerance"), at + "/tolerance");
+    for (const char* k : {"figures", "figure_errors"})
+      if (e.contains(k)) {
+        const json& f = object(e, at, k);
+        for (auto it = f.begin(); it != f.end(); ++it) number(f, at + "/" + k, it.key().c_str(), true);
+      }
     number(e, at, "timing_s", false, 0.0);
+  }
+
+  // The tolerance intervals of a design (to_json(ToleranceResult), tolerance.cpp).
+  void tolerance(const json& t, const std::string& at) const {
+    integer(t, at, "grade", 1, 3);
+    const json& m = member(t, at, "method");
+    if (m != "corners" && m != "sensitivity") fail(at + "/method", m, "must be \"corners\" or \"sensitivity\"");
+    integer(t, at, "evaluations", 0, 1LL << 30);
+    const json& b = object(t, at, "box");
+    for (const char* k : {"dD", "dd", "dL0", "rate"}) number(b, at + "/box", k, false, 0.0);
+    string(b, at + "/box", "extrapolated");
+    for (const char* k : {"A_w", "A_xy", "min_fJ"}) {
+      const json& f = object(t, at, k);
+      for (const char* end : {"lo", "hi", "error"}) number(f, at + "/" + k, end, true);
+    }
   }
 
   void loads(const json& l, const std::string& at) const {
     if (!l.is_object()) fail(at, l, "must be a JSON object");
     const long long samples = integer(l, at, "samples", 0, 1LL << 53);
-    for (const char* k : {"min_axial_length", "min_inner_length", "max_axial_force"}) {
+    for (const char* k : {"min_axial_length", "min_inner_length", "max_axial_force", "max_axial_length"}) {
+      if (std::string(k) == "max_axial_length" && !l.contains(k)) continue;  // optional in older files
       number(l, at, k, true);
       pose(l, at, (std::string(k) + "_pose").c_str());
     }
@@ -152,13 +181,38 @@ class Checker {
     }
   }
 
+  // An array of exclusions (a design's reasons and advisories: to_json(Exclusion), reasons.cpp).
+  void exclusions(const json& o, const std::string& path, const char* key) const {
+    if (!o.contains(key)) return;
+    const json& a = array(o, path, key);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string p = path + "/" + key + "/" + std::to_string(i);
+      if (!a[i].is_object()) fail(p, a[i], "must be a JSON object");
+      for (const char* k : {"kind", "name", "rule", "status"}) string(a[i], p, k);
+      for (const char* k : {"relation", "source", "unit"}) string(a[i], p, k, true);
+      for (const char* k : {"value", "limit"}) number(a[i], p, k, true, -HUGE_VAL, true);
+    }
+  }
+
+  // margin_of_selected: FIGURE and FIGURE_relative numbers (or null), FIGURE_tied booleans.
+  void margin(const json& b, const std::string& path) const {
+    if (!b.contains("margin_of_selected")) return;
+    const json& m = object(b, path, "margin_of_selected");
+    const std::string mp = path + "/margin_of_selected";
+    for (auto it = m.begin(); it != m.end(); ++it) {
+      const std::string& k = it.key();
+      if (k.size() > 5 && k.compare(k.size() - 5, 5, "_tied") == 0) boolean(m, mp, k.c_str());
+      else number(m, mp, k.c_str(), true);
+    }
+  }
+
   // A design summary (selected, runner_up, reference): its id, design and figures.
   void brief(const json& b, const std::string& at) const {
     id(b, at, "id");
     design(b, at);
     for (const char* k : {"A_w", "A_w_error", "A_xy"}) number(b, at, k, false, 0.0);
     number(b, at, "min_fJ", true);
-    if (b.contains("margin_of_selected")) object(b, at, "margin_of_selected");
+    margin(b, at);
   }
 
   void run(const json& j) {
@@ -192,6 +246,8 @@ class Checker {
       evaluation(d, at);
       integer(d, at, "id", static_cast<long long>(i), static_cast<long long>(i));
       boolean(d, at, "admissible");
+      exclusions(d, at, "reasons");
+      exclusions(d, at, "advisories");
       integer(d, at, "pareto_rank", -1, designs_);
       const json& c = member(d, at, "crowding");
       if (!(c.is_null() || c == "inf" || (c.is_number() && std::isfinite(c.get<double>()))))
@@ -217,22 +273,21 @@ class Checker {
     }
     ids(j, "", "pareto_front");
     ids(j, "", "optimal_set");
-    const json& sel = object(j, "", "selected", true);
+    const json& sel = object_or_null(j, "", "selected");
     if (!sel.is_null()) {
       brief(sel, "/selected");
       string(sel, "/selected", "explanation", true);
     }
-    const json& ru = object(j, "", "runner_up", true);
+    const json& ru = object_or_null(j, "", "runner_up");
     if (!ru.is_null()) brief(ru, "/runner_up");
-    const json& ref = object(j, "", "reference", true);
+    const json& ref = object_or_null(j, "", "reference");
     if (!ref.is_null()) {
       brief(ref, "/reference");
       string(ref, "/reference", "label");
       for (const char* k : {"in_optimal_set", "is_selected", "evaluated_in_final_stage"}) boolean(ref, "/reference", k);
     }
-    const json& tm = object(j, "", "timing", true);
-    if (!tm.is_null())
-      for (const char* k : {"wall_s", "evaluation_s_total", "evaluation_s_median"}) number(tm, "/timing", k, false, 0.0);
+    const json& tm = object(j, "", "timing");
+    for (const char* k : {"wall_s", "evaluation_s_total", "evaluation_s_median"}) number(tm, "/timing", k, false, 0.0);
     const json& cs = object(j, "", "checks_summary", true);
     if (!cs.is_null())
       for (auto it = cs.begin(); it != cs.end(); ++it) {
@@ -240,6 +295,23 @@ class Checker {
         for (const char* k : {"pass", "fail", "not_evaluable"}) integer(it.value(), p, k, 0, designs_);
         boolean(it.value(), p, "advisory", true);
       }
+    if (j.contains("reasons_summary")) {
+      const json& rs = array(j, "", "reasons_summary");
+      for (std::size_t i = 0; i < rs.size(); ++i) {
+        const std::string p = "/reasons_summary/" + std::to_string(i);
+        string(rs[i], p, "rule");
+        integer(rs[i], p, "designs", 0, designs_);
+      }
+    }
+    const json& dc = object(j, "", "default_constraints", true);
+    if (!dc.is_null()) {
+      boolean(dc, "/default_constraints", "on", true);
+      if (dc.contains("checks")) {
+        const json& c = array(dc, "/default_constraints", "checks");
+        for (std::size_t i = 0; i < c.size(); ++i)
+          if (!c[i].is_string()) fail("/default_constraints/checks/" + std::to_string(i), c[i], "must be a string");
+      }
+    }
     const json& nl = member(j, "", "nlopt", true);
     if (!nl.is_null() && !nl.is_array()) fail("/nlopt", nl, "must be an array or null");
   }

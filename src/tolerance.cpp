@@ -228,7 +228,7 @@ nlohmann::json interval_json(const FigureInterval& f) {
 }
 FigureInterval interval_from(const nlohmann::json& j) {
   auto n = [](const nlohmann::json& v) { return v.is_null() ? kNaN : v.get<double>(); };
-  return {n(j.at("lo")), n(j.at("hi")), j.at("error").get<double>()};
+  return {n(j.at("lo")), n(j.at("hi")), n(j.at("error"))};  // NaN is written as null
 }
 }  // namespace
 

@@ -154,7 +154,9 @@ std::string verdict(const json& results) {
       const json& m = ref.value("margin_of_selected", json::object());
       if (m.value("A_w", json()).is_number()) {
         const double d = m.at("A_w").get<double>();
-        s << ", " << num(json(std::abs(d)), 3) << " m·rad" << percent(json(std::abs(m.value("A_w_relative", 0.0))))
+        const json rel = m.value("A_w_relative", json());  // null when the reference's A_w is 0
+        s << ", " << num(json(std::abs(d)), 3) << " m·rad"
+          << percent(rel.is_number() ? json(std::abs(rel.get<double>())) : json())
           << (d >= 0.0 ? " below" : " above") << " the selected design";
       }
       s << ".";

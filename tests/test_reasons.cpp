@@ -248,6 +248,19 @@ TEST(Reasons, ASelectedDesignThatFailsADefaultCheckIsNeverShownAdmissible) {
     EXPECT_NE(v.find("admissible only because the default checks are off"), std::string::npos) << v;
 }
 
+// Bug caught: a reference whose A_w is 0 has a null A_w_relative in its margin (results.cpp,
+// margin: no ratio to 0), and the verdict read it as a number (a raw nlohmann type_error,
+// "internal error", on a file springopt wrote itself). The fuzzed results loader found the
+// neighbourhood of this; the margin with a null ratio is what the writer produces.
+TEST(Reasons, VerdictAcceptsAReferenceMarginWithoutARatio) {
+  json on = small_run("zhang2020.json");
+  ASSERT_FALSE(on.at("reference").is_null());
+  ASSERT_FALSE(on.at("reference").at("is_selected").get<bool>());
+  on["reference"]["margin_of_selected"] = {{"A_w", 0.01}, {"A_w_relative", nullptr}, {"A_w_tied", false}};
+  const std::string v = verdict(on);
+  EXPECT_NE(v.find(", 0.01 m·rad below the selected design."), std::string::npos) << v;
+}
+
 TEST(Reasons, SummaryAndVerdictNameTheSelectionTheRunnerUpTheReferenceAndTheTopReasons) {
   const json on = small_run("zhang2020.json");
   const std::string text = results_summary(on);
