@@ -120,7 +120,7 @@ class Checker {
     const json& x = object(e, at, "extremes");
     for (const char* k : {"y_feasible_min", "max_compression_force", "max_tension"}) number(x, at + "/extremes", k, true);
     if (e.contains("loads")) loads(e.at("loads"), at + "/loads");
-    checks(object(e, at, "checks"), at + "/checks");
+    if (e.contains("checks")) checks(object(e, at, "checks"), at + "/checks");  // absent in older files
     if (e.contains("vendor_checks")) checks(object(e, at, "vendor_checks"), at + "/vendor_checks");
     if (e.contains("tolerance")) tolerance(object(e, at, "tolerance"), at + "/tolerance");
     for (const char* k : {"figures", "figure_errors"})
