@@ -127,6 +127,21 @@ int remove_stale_temporaries(const fs::path& target) {
   return removed;
 }
 
+// Removes the stale temporaries of `target` and proves that `folder` (where its temporary
+// goes) can be written, by creating and removing one; else InputError "NAMED: cannot write
+// in the folder FOLDER: REASON".
+static void probe_folder(const fs::path& target, const fs::path& folder, const std::string& named) {
+  remove_stale_temporaries(target);
+  const fs::path probe = temporary_for(target);
+  const int fd = create_new(probe);
+  if (fd < 0) {
+    const int err = errno;
+    throw InputError(named + ": cannot write in the folder " + folder.string() + ": " + std::strerror(err));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 void check_output_file(const std::string& file, const std::string& what) {
   check_target_name(file, what);
   const fs::path target(file);
@@ -138,15 +153,7 @@ void check_output_file(const std::string& file, const std::string& what) {
   } else if (!fs::is_directory(dir, ec)) {
     throw InputError(quoted(what, file) + ": " + dir.string() + " is not a folder");
   }
-  remove_stale_temporaries(target);
-  const fs::path probe = temporary_for(target);
-  const int fd = create_new(probe);
-  if (fd < 0) {
-    const int err = errno;
-    throw InputError(quoted(what, file) + ": cannot write in the folder " + dir.string() + ": " + std::strerror(err));
-  }
-  ::close(fd);
-  ::unlink(probe.c_str());
+  probe_folder(target, dir, quoted(what, file));
 }
 
 void check_output_folder(const std::string& dir_name, const std::string& what) {
@@ -158,15 +165,7 @@ void check_output_folder(const std::string& dir_name, const std::string& what) {
   std::error_code ec;
   if (!fs::is_directory(parent, ec))
     throw InputError(quoted(what, dir_name) + ": the parent folder " + parent.string() + " does not exist");
-  remove_stale_temporaries(dir);
-  const fs::path probe = temporary_for(dir);
-  const int fd = create_new(probe);
-  if (fd < 0) {
-    const int err = errno;
-    throw InputError(quoted(what, dir_name) + ": cannot write in the folder " + parent.string() + ": " + std::strerror(err));
-  }
-  ::close(fd);
-  ::unlink(probe.c_str());
+  probe_folder(dir, parent, quoted(what, dir_name));
 }
 
 void write_file_atomically(const std::string& file, const std::string& text) {
