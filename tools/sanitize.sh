@@ -2,7 +2,7 @@
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (SPRINGOPT_SANITIZE;
 # every UB report is fatal). docs/TESTING.md, "Sanitizers".
 #   tools/sanitize.sh           the whole suite, built in build-asan/
-#   tools/sanitize.sh --subset  the fast subset CI runs (tools/test.sh): the hostile-input
+#   tools/sanitize.sh --subset  a fast subset (not run by CI: about 8 min on 2 free cores): the hostile-input
 #                               table, the loaders (problem, stock list, catalogues, strict
 #                               JSON, bounds), the NaN sweep, the atomic output files and the
 #                               fuzz regressions; builds only the programs it needs, in
