@@ -70,6 +70,11 @@ nlohmann::json to_json(const Evaluation& e) {
                       {"theta", number_or_null(w.min_fJ_pose.theta)}};
   j["poses_evaluated"] = w.poses_evaluated;
   j["feasible_samples"] = w.feasible_samples;
+  j["refinement"] = {{"limit", w.refinement_limit()},
+                     {"A_w_tol", w.A_w_tol},
+                     {"y_root_tol", w.y_root_tol},
+                     {"sections", w.sections_evaluated},
+                     {"panels", {w.panels_at_tolerance, w.panels_at_floor, w.panels_at_depth, w.panels_at_budget}}};
   j["extremes"] = {{"y_feasible_min", number_or_null(w.y_feasible_min)},
                    {"max_compression_force", number_or_null(w.max_compression_force)},
                    {"max_tension", number_or_null(w.max_tension)}};

@@ -145,12 +145,20 @@ ModelOptions parse_model(const JsonObject& o) {
   m.spring.quadrature_nodes = integer_in(o, "quadrature_nodes", 2, 200, m.spring.quadrature_nodes);
   if (o.has("workspace")) {
     const JsonObject w = o.object("workspace");
-    w.allow_only({"ny", "ntheta", "area_rel_tol", "max_depth"});
+    w.allow_only({"ny", "ntheta", "area_rel_tol", "max_depth", "max_sections"});
     WorkspaceOptions& ws = m.workspace;
     ws.ny = integer_in(w, "ny", 4, 4096, ws.ny);
     ws.ntheta = integer_in(w, "ntheta", 2, 4096, ws.ntheta);
     ws.area_rel_tol = number_in(w, "area_rel_tol", 1e-12, 0.1, "[1e-12, 0.1]", ws.area_rel_tol);
     ws.max_depth = integer_in(w, "max_depth", 0, 30, ws.max_depth);
+    if (w.has("max_sections")) {
+      const double v = w.number("max_sections");
+      const double lo = 6.0 * ws.ntheta + 2.0;
+      if (!(v == std::floor(v)) || !(v == 0.0 || (v >= lo && v <= 1e15)))
+        w.fail("max_sections", "must be 0 (no budget) or an integer in [6 ntheta + 2, 1e15] = [" +
+                                   std::to_string(static_cast<long long>(lo)) + ", 1e15]");
+      ws.max_sections = static_cast<std::int64_t>(v);
+    }
   }
   return m;
 }
@@ -285,7 +293,8 @@ nlohmann::json to_json(const ModelOptions& m) {
            {{"ny", m.workspace.ny},
             {"ntheta", m.workspace.ntheta},
             {"area_rel_tol", m.workspace.area_rel_tol},
-            {"max_depth", m.workspace.max_depth}}}};
+            {"max_depth", m.workspace.max_depth},
+            {"max_sections", m.workspace.max_sections}}}};
 }
 
 }  // namespace springopt

@@ -310,6 +310,14 @@ Evaluation evaluation_from_json(const nlohmann::json& j) {
   w.min_fJ_pose = {num(j.at("min_fJ_pose").at("y")), num(j.at("min_fJ_pose").at("theta"))};
   w.poses_evaluated = j.at("poses_evaluated");
   w.feasible_samples = j.at("feasible_samples");
+  if (j.contains("refinement")) {  // written since issue 13 (optional in older files)
+    const auto& rf = j.at("refinement");
+    w.A_w_tol = rf.at("A_w_tol");
+    w.y_root_tol = rf.at("y_root_tol");
+    w.sections_evaluated = rf.at("sections");
+    const auto& pn = rf.at("panels");
+    w.panels_at_tolerance = pn.at(0), w.panels_at_floor = pn.at(1), w.panels_at_depth = pn.at(2), w.panels_at_budget = pn.at(3);
+  }
   w.y_feasible_min = num(j.at("extremes").at("y_feasible_min"));
   w.max_compression_force = num(j.at("extremes").at("max_compression_force"));
   w.max_tension = num(j.at("extremes").at("max_tension"));

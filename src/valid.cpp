@@ -78,7 +78,9 @@ bool SpringOptions::valid(std::string* why) const {
 
 bool WorkspaceOptions::valid(std::string* why) const {
   Rules c(why);
-  c.in("ny", ny, 4, 4096).in("ntheta", ntheta, 2, 4096).in("area_rel_tol", area_rel_tol, 1e-12, 0.1).in("max_depth", max_depth, 0, 30);
+  c.in("ny", ny, 4, 4096).in("ntheta", ntheta, 2, 4096).in("area_rel_tol", area_rel_tol, 1e-12, 0.1).in("max_depth", max_depth, 0, 30)
+      .that(max_sections == 0 || (max_sections >= 6LL * ntheta + 2 && max_sections <= 1000000000000000LL), "max_sections",
+            static_cast<double>(max_sections), "must be 0 (no budget) or in [6 ntheta + 2, 1e15]");
   return c.ok();
 }
 

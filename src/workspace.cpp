@@ -1,5 +1,6 @@
 #include "springopt/workspace.hpp"
 #include "springopt/valid.hpp"
+#include "springopt/detail/refinement_limits.hpp"
 
 #include <algorithm>
 #include <array>
@@ -21,6 +22,13 @@ const char* to_string(Reason r) {
   return "unknown";
 }
 
+const char* WorkspaceResult::refinement_limit() const {
+  if (panels_at_budget > 0) return "budget";
+  if (panels_at_depth > 0) return "depth";
+  if (panels_at_floor > 0) return "floor";
+  return "tolerance";
+}
+
 // Every test is written so that a NaN fails it (`!(v >= lo)`): a pose whose figures are not
 // numbers is never feasible (issue 15: absurd inputs gave NaN tensions called feasible).
 Reason classify(const Limits& lim, const PoseMechanics& pm) {
@@ -39,8 +47,9 @@ Reason classify(const Limits& lim, const PoseMechanics& pm) {
 namespace {
 
 // Roots are located to this fraction of the y range: 1e-10 of 60 mm is 6 pm, far below
-// any area error that matters.
-constexpr double kYTolRel = 1e-10;
+// any area error that matters; analyse_workspace tightens it where a tight tolerance needs
+// it (detail::refinement_tolerances).
+constexpr double kYTolRel = detail::kYRootTolRel;
 
 double abs_moment(double y, double d) { return 0.5 * (y - d) * std::abs(y - d); }  // ∫|y−d| dy
 
@@ -111,10 +120,13 @@ class SectionScanner {
                  int ny, WorkspaceResult* acc, const FeasibleObserver* observer = nullptr)
       : j_(j), s_(s), lim_(lim), so_(so), ny_(ny), acc_(acc), observer_(observer) {}
 
+  // Tolerance of the boundary roots [m]; nominal kYTolRel of the y range until set.
+  void set_root_tol(double t) { tol_ = t; }
+
   std::vector<Interval> intervals(double theta) {
     theta_ = theta;
     const double h = (lim_.y_max - lim_.y_min) / ny_;
-    tol_ = kYTolRel * (lim_.y_max - lim_.y_min);
+    if (!(tol_ > 0.0)) tol_ = kYTolRel * (lim_.y_max - lim_.y_min);
     std::vector<double> ys;
     std::vector<Margins> g;
     ys.reserve(ny_ + 8);
@@ -155,6 +167,7 @@ class SectionScanner {
   }
 
   Section section(double theta) {
+    ++acc_->sections_evaluated;
     Section sec;
     sec.intervals = intervals(theta);
     const double c = std::cos(theta);
@@ -336,45 +349,67 @@ class SectionScanner {
 // Adaptive Simpson over θ for both section integrands. The error of a panel is taken as
 // |S_2 − S_1| itself, not a Richardson fraction of it: sections have kinks where the
 // active constraint changes and square-root behaviour where an island opens, so the
-// rule's order is not known there and /15 (or /3 for O(h²)) would be optimistic.
+// rule's order is not known there and /15 (or /3 for O(h²)) would be optimistic. A panel
+// whose sections differ in their number of intervals holds such a change of topology and
+// gets the trapezoid with a bound instead (docs/PERFORMANCE.md, issue 13).
 class ThetaIntegrator {
  public:
-  ThetaIntegrator(SectionScanner& scan, double tol_w, double tol_xy, double span, int max_depth)
-      : scan_(scan), tol_w_(tol_w), tol_xy_(tol_xy), span_(span), max_depth_(max_depth) {}
+  // floor: the tolerances were raised to the round-off floor; budget: the most sections
+  // the design may use (0 = none); res counts sections and final panels.
+  ThetaIntegrator(SectionScanner& scan, double tol_w, double tol_xy, bool floor, double span, int max_depth,
+                  std::int64_t budget, WorkspaceResult* res)
+      : scan_(scan), tol_w_(tol_w), tol_xy_(tol_xy), floor_(floor), span_(span), max_depth_(max_depth),
+        budget_(budget), res_(res) {}
 
+  // The two sections of a panel's children are reserved when the panel splits, so the
+  // budget is never exceeded: a panel splits only if its children's four sections fit
+  // besides those still reserved for panels waiting their turn.
   void panel(double a, double b, const Section& fa, const Section& fm, const Section& fb,
              int depth) {
+    reserved_ -= 2;  // this panel's two sections, reserved by its parent or by start()
     const double m = 0.5 * (a + b);
     const Section fl = scan_.section(0.5 * (a + m));
     const Section fr = scan_.section(0.5 * (m + b));
     const double h = b - a;
-    auto simpson = [](double w, double f0, double f1, double f2) {
-      return w / 6.0 * (f0 + 4.0 * f1 + f2);
-    };
-    const double whole_w = simpson(h, fa.len, fm.len, fb.len);
-    const double two_w = simpson(h / 2, fa.len, fl.len, fm.len) + simpson(h / 2, fm.len, fr.len, fb.len);
-    const double whole_xy = simpson(h, fa.xy, fm.xy, fb.xy);
-    const double two_xy = simpson(h / 2, fa.xy, fl.xy, fm.xy) + simpson(h / 2, fm.xy, fr.xy, fb.xy);
-    const double err_w = std::abs(two_w - whole_w);
-    const double err_xy = std::abs(two_xy - whole_xy);
+    // One structure (number of feasible intervals) in all five sections: Simpson and
+    // |S2 − S1|; else the trapezoid and its monotone bound (detail::panel_estimate).
+    const std::size_t k = fa.intervals.size();
+    const bool smooth = fl.intervals.size() == k && fm.intervals.size() == k && fr.intervals.size() == k &&
+                        fb.intervals.size() == k;
+    const auto w = detail::panel_estimate(h, {fa.len, fl.len, fm.len, fr.len, fb.len}, smooth);
+    const auto xy = detail::panel_estimate(h, {fa.xy, fl.xy, fm.xy, fr.xy, fb.xy}, smooth);
+    const double two_w = w.value, err_w = w.error, two_xy = xy.value, err_xy = xy.error;
     const double share = h / span_;
-    if (depth >= max_depth_ || (err_w <= tol_w_ * share && err_xy <= tol_xy_ * share)) {
+    const bool met = err_w <= tol_w_ * share && err_xy <= tol_xy_ * share;
+    const bool over = budget_ > 0 && res_->sections_evaluated + reserved_ + 4 > budget_;
+    if (met || depth >= max_depth_ || over) {
       area_w += two_w;
       area_xy += two_xy;
       error_w += err_w;
       error_xy += err_xy;
+      ++(met ? (floor_ ? res_->panels_at_floor : res_->panels_at_tolerance)
+             : depth >= max_depth_ ? res_->panels_at_depth : res_->panels_at_budget);
       return;
     }
+    reserved_ += 4;
     panel(a, m, fa, fl, fm, depth + 1);
     panel(m, b, fm, fr, fb, depth + 1);
   }
+
+  // Reserves the two sections of each of the `panels` initial panels.
+  void start(int panels) { reserved_ = 2LL * panels; }
 
   double area_w = 0.0, area_xy = 0.0, error_w = 0.0, error_xy = 0.0;
 
  private:
   SectionScanner& scan_;
-  double tol_w_, tol_xy_, span_;
+  double tol_w_, tol_xy_;
+  bool floor_;
+  double span_;
   int max_depth_;
+  std::int64_t budget_;
+  WorkspaceResult* res_;
+  std::int64_t reserved_ = 0;
 };
 
 // Local refinement of the sampled minimum of f_J: a compass search in (y, θ) from the best
@@ -435,18 +470,42 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
   const int np = wopt.ntheta;
   const double h = span / np;
   std::vector<Section> ends(np + 1), mids(np);
-  for (int i = 0; i <= np; ++i) ends[i] = scan.section(i == np ? lim.theta_max : lim.theta_min + i * h);
-  for (int i = 0; i < np; ++i) mids[i] = scan.section(lim.theta_min + (i + 0.5) * h);
+  auto initial_pass = [&] {
+    for (int i = 0; i <= np; ++i) ends[i] = scan.section(i == np ? lim.theta_max : lim.theta_min + i * h);
+    for (int i = 0; i < np; ++i) mids[i] = scan.section(lim.theta_min + (i + 0.5) * h);
+  };
+  initial_pass();
   // Coarse Simpson estimate sets the absolute tolerances; a floor of 1e-9 of the domain
   // keeps an empty workspace from demanding infinite refinement.
   double est_w = 0.0, est_xy = 0.0;
+  std::size_t most_intervals = 1;
   for (int i = 0; i < np; ++i) {
     est_w += h / 6.0 * (ends[i].len + 4.0 * mids[i].len + ends[i + 1].len);
     est_xy += h / 6.0 * (ends[i].xy + 4.0 * mids[i].xy + ends[i + 1].xy);
   }
+  for (const auto* v : {&ends, &mids})
+    for (const Section& sec : *v) most_intervals = std::max(most_intervals, sec.intervals.size());
   const double floor = 1e-9 * span * (lim.y_max - lim.y_min);
-  ThetaIntegrator integ(scan, wopt.area_rel_tol * std::max(est_w, floor),
-                        wopt.area_rel_tol * std::max(est_xy, floor), span, wopt.max_depth);
+  // The round-off floor of the tolerance and the root tolerance (detail/refinement_limits.hpp).
+  detail::RefinementScale sc;
+  sc.theta_span = span;
+  sc.y_range = lim.y_max - lim.y_min;
+  sc.y_abs_max = std::max(std::abs(lim.y_min), std::abs(lim.y_max));
+  sc.max_intervals = static_cast<int>(std::min<std::size_t>(most_intervals, 1 << 20));
+  const double c_min = std::cos(std::max(std::abs(lim.theta_min), std::abs(lim.theta_max)));
+  sc.xy_weight = std::max(std::abs(lim.y_min - j.geometry.d), std::abs(lim.y_max - j.geometry.d)) / (c_min * c_min);
+  sc.tol_w = wopt.area_rel_tol * std::max(est_w, floor);
+  sc.tol_xy = wopt.area_rel_tol * std::max(est_xy, floor);
+  const detail::RefinementTolerances tt = detail::refinement_tolerances(sc);
+  if (tt.y_root < kYTolRel * sc.y_range) {  // the initial pass again, at the tighter roots
+    scan.set_root_tol(tt.y_root);
+    initial_pass();
+  }
+  res.A_w_tol = tt.tol_w;
+  res.y_root_tol = tt.y_root;
+  ThetaIntegrator integ(scan, tt.tol_w, tt.tol_xy, tt.floor_w || tt.floor_xy, span, wopt.max_depth,
+                        wopt.max_sections, &res);
+  integ.start(np);
   for (int i = 0; i < np; ++i) {
     const double a = lim.theta_min + i * h, b = i + 1 == np ? lim.theta_max : a + h;
     integ.panel(a, b, ends[i], mids[i], ends[i + 1], 0);

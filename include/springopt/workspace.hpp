@@ -47,6 +47,11 @@ struct WorkspaceOptions {
   int ntheta = 32;              ///< initial θ panels of the adaptive Simpson rule
   double area_rel_tol = 1e-5;   ///< target relative error of A_w
   int max_depth = 14;           ///< panel halvings allowed below the initial panels
+  /// Budget of θ sections per design, all included; a panel is split only while its
+  /// children's sections fit. 0 = no budget. Else ≥ 6·ntheta + 2: the initial pass (2·ntheta
+  /// + 1 sections, run twice when a tight tolerance tightens the roots) and the 2 sections
+  /// of each initial panel's first estimate.
+  std::int64_t max_sections = 0;
   /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
   /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
   bool valid(std::string* why = nullptr) const;
@@ -66,6 +71,16 @@ struct WorkspaceResult {
                    std::numeric_limits<double>::quiet_NaN()};
   std::int64_t poses_evaluated = 0;
   std::int64_t feasible_samples = 0;
+  // How the θ refinement ended (docs/MODEL.md §6, "Limits of the refinement"). Each final
+  // panel is counted once, under the first that applies: it met the tolerance; it met the
+  // round-off floor (the tolerance asked was below it); it reached max_depth; the section
+  // budget stopped its split.
+  double A_w_tol = -1.0;            ///< absolute tolerance aimed at, after the floor [m·rad]
+  double y_root_tol = -1.0;         ///< tolerance of the boundary roots [m]
+  std::int64_t sections_evaluated = 0;
+  std::int64_t panels_at_tolerance = 0, panels_at_floor = 0, panels_at_depth = 0, panels_at_budget = 0;
+  /// "budget", "depth", "floor" or "tolerance": the most binding limit that ended some panel.
+  const char* refinement_limit() const;
   // Extremes over the feasible samples, for the spring maker's checks.
   double y_feasible_min = std::numeric_limits<double>::quiet_NaN();  ///< smallest working length [m]
   double max_compression_force = std::numeric_limits<double>::quiet_NaN();  ///< max −f_y [N]
