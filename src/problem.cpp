@@ -286,15 +286,17 @@ nlohmann::json to_json(const Design& d) {
 }
 
 nlohmann::json to_json(const ModelOptions& m) {
-  return {{"dx_form", m.spring.dx_form == DxForm::exact ? "exact" : "paper"},
+  nlohmann::json j = {{"dx_form", m.spring.dx_form == DxForm::exact ? "exact" : "paper"},
           {"coil_integral", m.spring.integral == CoilIntegral::gauss_legendre ? "gauss_legendre" : "closed_form"},
           {"quadrature_nodes", m.spring.quadrature_nodes},
           {"workspace",
            {{"ny", m.workspace.ny},
             {"ntheta", m.workspace.ntheta},
             {"area_rel_tol", m.workspace.area_rel_tol},
-            {"max_depth", m.workspace.max_depth},
-            {"max_sections", m.workspace.max_sections}}}};
+            {"max_depth", m.workspace.max_depth}}}};
+  // Written only when set, so that files without a budget read and write as before.
+  if (m.workspace.max_sections > 0) j["workspace"]["max_sections"] = m.workspace.max_sections;
+  return j;
 }
 
 }  // namespace springopt

@@ -29,8 +29,9 @@ RefinementTolerances refinement_tolerances(const RefinementScale& s) {
 PanelEstimate panel_estimate(double h, const double (&f)[5], bool smooth) {
   PanelEstimate e;
   if (smooth) {
-    const double whole = h / 6.0 * (f[0] + 4.0 * f[2] + f[4]);
-    e.value = h / 12.0 * (f[0] + 4.0 * f[1] + 2.0 * f[2] + 4.0 * f[3] + f[4]);
+    auto simpson = [](double w, double f0, double f1, double f2) { return w / 6.0 * (f0 + 4.0 * f1 + f2); };
+    const double whole = simpson(h, f[0], f[2], f[4]);
+    e.value = simpson(h / 2, f[0], f[1], f[2]) + simpson(h / 2, f[2], f[3], f[4]);
     e.error = std::abs(e.value - whole);
     return e;
   }

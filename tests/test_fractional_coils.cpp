@@ -69,13 +69,16 @@ TEST(FractionalCoils, IntegerNReproducesTheFormerComplianceBitForBit) {
 
 TEST(FractionalCoils, IntegerNReproducesTheFormerPaperDesignFiguresBitForBit) {
   // REGRESSION SNAPSHOT (same origin as above): the paper's design at default options.
+  // A_w, A_xy and feasible_samples retaken for issue 13 (panels with a change of topology
+  // are refined by their trapezoid bound: A_w moved by 1.6e-11 relative, within its 4.9e-9
+  // estimate; min_fJ and the stress are unchanged).
   WorkspaceLoads loads;
   const WorkspaceResult w = workspace_of(10, &loads);
-  EXPECT_EQ(w.A_w, 0x1.3fdf3ac055384p-5);
+  EXPECT_EQ(w.A_w, 0x1.3fdf3ac03f4aep-5);
   EXPECT_EQ(w.min_fJ, 0x1.d7d9a3645d8c3p+30);
-  EXPECT_EQ(w.A_xy, 0x1.e345bcd1d1d36p-10);
+  EXPECT_EQ(w.A_xy, 0x1.e345bcd16a01ep-10);
   EXPECT_EQ(loads.max_stress.tau_eq, 0x1.9cd4cb2aa908dp+28);
-  EXPECT_EQ(w.feasible_samples, 3723);
+  EXPECT_EQ(w.feasible_samples, 3861);
 }
 
 TEST(FractionalCoils, CoilCountAndSpans) {
