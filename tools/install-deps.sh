@@ -4,6 +4,7 @@ set -euo pipefail
 pkgs=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libgsl-dev nlohmann-json3-dev
       libgtest-dev libbenchmark-dev gnuplot-nox parallel
       libpagmo-dev
+      libfmt-dev
       pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${pkgs[@]}"; do
