@@ -22,6 +22,17 @@ std::string g6(double x) {
   return s.str();
 }
 
+// A vendor check: a dimensionless value against a limit by "<=", advisory (a fail flags the
+// part, it does not remove it); value, limit, status and basis are the caller's.
+CheckResult advisory_ratio_check(const char* name) {
+  CheckResult c;
+  c.name = name;
+  c.unit = "1";
+  c.relation = "<=";
+  c.advisory = true;
+  return c;
+}
+
 }  // namespace
 
 double model_axial_rate(const Design& d, double G) {
@@ -30,11 +41,7 @@ double model_axial_rate(const Design& d, double G) {
 }
 
 CheckResult published_rate_check(const Design& d, double G) {
-  CheckResult c;
-  c.name = "published_rate";
-  c.unit = "1";
-  c.relation = "<=";
-  c.advisory = true;
+  CheckResult c = advisory_ratio_check("published_rate");
   if (!d.vendor || !d.vendor->rate) {
     c.status = CheckResult::Status::not_evaluable;
     c.basis = "no published rate";
@@ -53,11 +60,7 @@ CheckResult published_rate_check(const Design& d, double G) {
 }
 
 CheckResult published_solid_length_check(const Design& d, const Spring& s, const MakerOptions& problem) {
-  CheckResult c;
-  c.name = "published_solid_length";
-  c.unit = "1";
-  c.relation = "<=";
-  c.advisory = true;
+  CheckResult c = advisory_ratio_check("published_solid_length");
   if (!d.vendor || !d.vendor->solid_length) {
     c.status = CheckResult::Status::not_evaluable;
     c.basis = "no published solid length";
@@ -75,11 +78,7 @@ CheckResult published_solid_length_check(const Design& d, const Spring& s, const
 }
 
 CheckResult published_max_load_check(const Design& d, const Spring& s, const MakerOptions& problem) {
-  CheckResult c;
-  c.name = "published_max_load";
-  c.unit = "1";
-  c.relation = "<=";
-  c.advisory = true;
+  CheckResult c = advisory_ratio_check("published_max_load");
   const double Lc = solid_length(s, maker_options_for(d, problem));
   const double Fc = model_axial_rate(d, s.G) * (s.H0 - Lc);
   if (!d.vendor || !d.vendor->max_load || !(Fc > 0.0)) {
