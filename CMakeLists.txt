@@ -65,6 +65,7 @@ add_library(springopt_lib
   src/search.cpp
   src/results.cpp
   src/results_check.cpp
+  src/run_record.cpp
   src/results_inputs.cpp
   src/reasons.cpp
   src/verdict.cpp

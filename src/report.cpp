@@ -1713,7 +1713,7 @@ ReportOutcome write_report(const json& results, const ReportProblem& rp, const R
   h << table({"", ""}, {{"optimisation wall time", human(num(tm, "wall_s"), 4) + " s"},
                         {"evaluations, total", human(num(tm, "evaluation_s_total"), 4) + " s"},
                         {"evaluation, median", human(num(tm, "evaluation_s_median"), 4) + " s"},
-                        {"threads", results.contains("search") ? std::to_string(results.at("search").value("threads", 0)) : "?"},
+                        {"threads", results.contains("search") && results.at("search").contains("threads") ? std::to_string(results.at("search").value("threads", 0)) : "—"},
                         {"report: workspace maps", fmt(out.map_s, 3) + " s"},
                         {"report: total (before this page)", fmt(out.wall_s, 3) + " s"}});
   h << "<h2 id=\"files\">Files</h2>\n<p>Every figure is in this folder as PNG and SVG, with the gnuplot script (<code>.gp</code>) "

@@ -120,7 +120,6 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
   j["search"] = {{"space", kinds[static_cast<int>(s.kind)]},
                  {"source", s.space_source},
                  {"method", methods[static_cast<int>(s.method)]},
-                 {"threads", out.threads},
                  {"shard", {{"index", o.shard_index}, {"count", o.shard_count}}},
                  {"designs_evaluated", out.evaluations.size()}};
   nlohmann::json objectives = nlohmann::json::array(), constraints = nlohmann::json::array();
@@ -141,9 +140,9 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
   j["selection_rule"] = to_json(s.selection);
 
   nlohmann::json designs = nlohmann::json::array();
-  std::vector<double> times;
   for (std::size_t i = 0; i < out.evaluations.size(); ++i) {
     nlohmann::json d = to_json(out.evaluations[i]);
+    d.erase("timing_s");  // run metadata: in the run record (run_record.hpp), not the result
     d["id"] = i;
     d["admissible"] = static_cast<bool>(out.admissible[i]);
     nlohmann::json reasons = to_json(exclusions(s, out.evaluations[i]));
@@ -157,10 +156,10 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
     d["pareto_rank"] = out.pareto_rank[i];
     d["crowding"] = std::isnan(out.crowding[i]) ? nlohmann::json()
                     : std::isinf(out.crowding[i]) ? nlohmann::json("inf") : nlohmann::json(out.crowding[i]);
-    designs.push_back(d);
-    times.push_back(out.evaluations[i].timing_s);
+    designs.push_back(std::move(d));
   }
-  j["designs"] = designs;
+  j["reasons_summary"] = reason_counts(designs);
+  j["designs"] = std::move(designs);
   if (s.method == Method::nsga2) j["search"]["nsga2"] = nsga2_json(s, out);  // nsga2_search.hpp
   // How many designs pass each maker's check (the paper's study does not constrain them).
   nlohmann::json summary = nlohmann::json::object();
@@ -171,7 +170,6 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
       row[to_string(c.status)] = row[to_string(c.status)].get<int>() + 1;
     }
   j["checks_summary"] = summary;
-  j["reasons_summary"] = reason_counts(designs);
 
   nlohmann::json stages = nlohmann::json::array();
   for (const StageOutcome& st : out.stages) {
@@ -224,23 +222,20 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
   } else {
     j["nlopt"] = nullptr;
   }
-  std::sort(times.begin(), times.end());
-  double total = 0.0;
-  for (double t : times) total += t;
-  j["timing"] = {{"wall_s", out.wall_s},
-                 {"evaluation_s_total", total},
-                 {"evaluation_s_median", times.empty() ? 0.0 : times[times.size() / 2]}};
   return j;
 }
 
 namespace {
 
-std::string summary_lines(const nlohmann::json& r) {
+std::string summary_lines(const nlohmann::json& r, const nlohmann::json& run) {
   std::ostringstream s;
   s.precision(6);
+  // The wall time is run metadata: from the run record, else from a file that still holds it.
+  const nlohmann::json& tm = run.is_object() && run.contains("timing") ? run.at("timing") : r.value("timing", nlohmann::json());
   s << "problem " << r.at("problem").at("name").get<std::string>() << ": " << r.at("designs").size()
-    << " designs evaluated (" << r.at("search").at("method").get<std::string>() << ", "
-    << r.at("timing").at("wall_s").get<double>() << " s)\n";
+    << " designs evaluated (" << r.at("search").at("method").get<std::string>();
+  if (tm.is_object() && tm.contains("wall_s")) s << ", " << tm.at("wall_s").get<double>() << " s";
+  s << ")\n";
   for (const auto& st : r.at("stages")) {
     s << "  stage " << st.at("name").get<std::string>() << ": ";
     if (st.at("selected").is_null()) {
@@ -278,8 +273,8 @@ std::string summary_lines(const nlohmann::json& r) {
 
 }  // namespace
 
-std::string results_summary(const nlohmann::json& r) {
-  std::string s = verdict(r) + "\n\n" + summary_lines(r);
+std::string results_summary(const nlohmann::json& r, const nlohmann::json& run) {
+  std::string s = verdict(r) + "\n\n" + summary_lines(r, run);
   if (r.contains("reasons_summary") && !r.at("reasons_summary").empty()) {
     s += "why designs are out (designs per rule):\n";
     for (const auto& row : r.at("reasons_summary"))
@@ -364,7 +359,7 @@ Evaluation evaluation_from_json(const nlohmann::json& j) {
     e.stats.y_range = get(f, "y_range");
     e.stats.y_range_error = get(fe, "y_range");
   }
-  e.timing_s = j.at("timing_s");
+  if (j.contains("timing_s")) e.timing_s = j.at("timing_s");  // results/1 files only (now in the run record)
   return e;
 }
 
@@ -373,9 +368,10 @@ nlohmann::json load_results(const std::string& file) {
   if (!j.is_object() || !j.contains("format"))
     throw InputError(input_error_message(file, "/format", j.is_object() ? nlohmann::json(nlohmann::json::value_t::discarded) : j,
                                          "not a springopt results file (no \"format\": \"" + std::string(kResultsFormat) + "\")"));
-  if (j.at("format") != kResultsFormat)
+  if (j.at("format") != kResultsFormat && j.at("format") != kResultsFormatV1)
     throw InputError(input_error_message(file, "/format", j.at("format"),
-                                         "unsupported results format (this springopt reads \"" + std::string(kResultsFormat) + "\")"));
+                                         "unsupported results format (this springopt reads \"" + std::string(kResultsFormat) + "\" and \"" +
+                                             kResultsFormatV1 + "\")"));
   validate_results(j, file);
   return j;
 }
@@ -408,13 +404,11 @@ nlohmann::json merge_results(const std::vector<nlohmann::json>& parts, const std
   // Shard k holds designs k, k + N, k + 2N, … of the space, in order: interleave them back.
   std::vector<std::vector<Evaluation>> per(static_cast<std::size_t>(count));
   std::size_t total = 0;
-  double wall = 0.0;
   for (int k = 0; k < count; ++k) {
     const nlohmann::json& part = parts[slot[k]];
     for (std::size_t id : part.at("stages").at(0).at("members").get<std::vector<std::size_t>>())
       per[k].push_back(evaluation_from_json(part.at("designs").at(id)));
     total += per[k].size();
-    wall = std::max(wall, part.at("timing").at("wall_s").get<double>());
   }
   SearchOutcome out;
   for (std::size_t i = 0; i < total; ++i) {
@@ -425,13 +419,15 @@ nlohmann::json merge_results(const std::vector<nlohmann::json>& parts, const std
   std::vector<std::size_t> all(total);
   for (std::size_t i = 0; i < total; ++i) all[i] = i;
   out.stages.push_back({"all", all, {}});
-  out.threads = first.at("search").at("threads");
   rank_and_select(spec, all, &out);
-  out.wall_s = wall;
   const auto ref = report_reference(p, spec, &out);
   nlohmann::json j = results_json(p, spec, out, ref, RunOptions{});
-  j["search"]["merged_from"] = files;
+  // Every path as the parts recorded it (merge_problem resolved them to absolute paths and
+  // checked that every part records the same inputs): the bytes of the one-process run.
   j["problem"]["file"] = first.at("problem").at("file");
+  j["problem"]["folder"] = first.at("problem").at("folder");
+  j["inputs"] = first.at("inputs");
+  j["search"]["source"] = first.at("search").at("source");
   return j;
 }
 

@@ -128,7 +128,7 @@ class Checker {
         const json& f = object(e, at, k);
         for (auto it = f.begin(); it != f.end(); ++it) number(f, at + "/" + k, it.key().c_str(), true);
       }
-    number(e, at, "timing_s", false, 0.0);
+    number(e, at, "timing_s", false, 0.0, true);  // results/1 only (now in the run record)
   }
 
   // The tolerance intervals of a design (to_json(ToleranceResult), tolerance.cpp).
@@ -229,7 +229,7 @@ class Checker {
     const json& method = member(s, "/search", "method");
     if (method != "enumerate" && method != "staged" && method != "nlopt")
       fail("/search/method", method, "must be \"enumerate\", \"staged\" or \"nlopt\"");
-    integer(s, "/search", "threads", 0, 1 << 20);
+    if (s.contains("threads")) integer(s, "/search", "threads", 0, 1 << 20);  // results/1 only
     const json& sh = object(s, "/search", "shard");
     const long long count = integer(sh, "/search/shard", "count", 1, 1 << 30);
     integer(sh, "/search/shard", "index", 0, count - 1);
@@ -286,8 +286,9 @@ class Checker {
       string(ref, "/reference", "label");
       for (const char* k : {"in_optimal_set", "is_selected", "evaluated_in_final_stage"}) boolean(ref, "/reference", k);
     }
-    const json& tm = object(j, "", "timing");
-    for (const char* k : {"wall_s", "evaluation_s_total", "evaluation_s_median"}) number(tm, "/timing", k, false, 0.0);
+    const json& tm = object(j, "", "timing", true);  // results/1 only (now in the run record)
+    if (!tm.is_null())
+      for (const char* k : {"wall_s", "evaluation_s_total", "evaluation_s_median"}) number(tm, "/timing", k, false, 0.0);
     const json& cs = object(j, "", "checks_summary", true);
     if (!cs.is_null())
       for (auto it = cs.begin(); it != cs.end(); ++it) {

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "springopt/digest.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/problem.hpp"
@@ -358,10 +359,14 @@ TEST_F(Cli, OptimiseWritesTheResultsAtomically) {
   const std::string out = path("results.json");
   const Outcome r = run("optimise " + q(kProblems + "/example-stock.json") + " --threads 2 --quiet --out " + q(out));
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(work_files(), (std::vector<std::string>{"results.json"})) << "no temporary file left behind";
+  EXPECT_EQ(work_files(), (std::vector<std::string>{"results.json", "results.json.run"})) << "no temporary file left behind";
   const json j = load_results(out);
   EXPECT_EQ(j.at("search").at("space"), "stock");
-  EXPECT_EQ(j.at("search").at("threads"), 2);
+  // Threads and timings are in the run record beside the result, which names the result's digest.
+  const json record = read_json_file(path("results.json.run"));
+  EXPECT_EQ(record.at("threads"), 2);
+  EXPECT_EQ(record.at("results_sha256"), sha256_file(out));
+  EXPECT_EQ(record.at("evaluation_s").size(), 14u);
   ASSERT_EQ(j.at("designs").size(), 14u);
   ASSERT_FALSE(j.at("selected").is_null());
   const json& sel = j.at("designs").at(j.at("selected").at("id").get<std::size_t>());
@@ -385,8 +390,8 @@ TEST_F(Cli, OptimiseWritesTheResultsAtomically) {
   // Overwriting an existing result: still one file.
   const Outcome again = run("optimise " + q(kProblems + "/example-stock.json") + " --threads 1 --quiet --out " + q(out));
   ASSERT_EQ(again.code, 0) << again.err;
-  EXPECT_EQ(work_files(), (std::vector<std::string>{"results.json"}));
-  EXPECT_EQ(load_results(out).at("search").at("threads"), 1);
+  EXPECT_EQ(work_files(), (std::vector<std::string>{"results.json", "results.json.run"}));
+  EXPECT_EQ(read_json_file(path("results.json.run")).at("threads"), 1);
 }
 
 TEST_F(Cli, FailingOptimiseLeavesThePreviousResultUntouched) {

@@ -171,7 +171,7 @@ TEST(OutputFile, KillNineLoopKeepsThePreviousFileAndTheNextRunCleansUp) {
     const std::string now = read_file(out);
     // The run may have finished before the kill: then the file is a complete new result
     // (the same search gives the same designs; only the timings differ).
-    EXPECT_TRUE(now == previous || (now.size() > 1000 && now.back() == '\n' && now.find("\"timing\"") != std::string::npos))
+    EXPECT_TRUE(now == previous || (now.size() > 1000 && now.back() == '\n' && now.find("\"springopt_version\"") != std::string::npos))
         << "iteration " << i << ": a partial file";
   }
   // A temporary as a killed writer leaves it, then one complete run.

@@ -200,7 +200,7 @@ TEST_F(Report, ReplacesAnEarlierReportButNotAnyOtherFolder) {
 TEST_F(Report, BadInputsExit2WithAMessageAndLeaveNoFolder) {
   write(root_ / "not-json.json", "{ this is not json");
   write(root_ / "plain.json", R"({"designs": []})");
-  write(root_ / "other-format.json", R"({"format": "springopt-results/2", "designs": []})");
+  write(root_ / "other-format.json", R"({"format": "springopt-results/9", "designs": []})");
   json results = read_json_file(results_.string());
   struct Case {
     std::string args, message;

@@ -1050,8 +1050,9 @@ TEST(Results, JsonHasEveryDocumentedField) {
 
   expect_keys(j, {"format", "springopt_version", "problem", "model", "search", "objectives", "constraints",
                   "selection_rule", "designs", "checks_summary", "stages", "pareto_front", "optimal_set", "selected",
-                  "runner_up", "reference", "nlopt", "timing"},
+                  "runner_up", "reference", "nlopt"},
               "results");
+  EXPECT_FALSE(j.contains("timing")) << "run metadata: in the run record, not the result";
   for (const std::string& name : check_names()) {
     expect_keys(j.at("checks_summary").at(name), {"pass", "fail", "not_evaluable", "advisory"}, name);
     const json& row = j.at("checks_summary").at(name);
@@ -1067,7 +1068,6 @@ TEST(Results, JsonHasEveryDocumentedField) {
   EXPECT_EQ(j.at("search"), (json{{"space", "product"},
                                   {"source", "inline"},
                                   {"method", "enumerate"},
-                                  {"threads", 2},
                                   {"shard", {{"index", 0}, {"count", 1}}},
                                   {"designs_evaluated", 9}}));
   EXPECT_EQ(j.at("objectives"), json::parse(R"([{"figure": "A_w", "sense": "max"}, {"figure": "min_fJ", "sense": "max"}])"));
@@ -1081,7 +1081,7 @@ TEST(Results, JsonHasEveryDocumentedField) {
   for (std::size_t i = 0; i < 9; ++i) {
     const json& d = j.at("designs").at(i);
     expect_keys(d, {"design", "spring", "A_w", "A_w_error", "A_xy", "A_xy_error", "min_fJ", "min_fJ_pose",
-                    "poses_evaluated", "feasible_samples", "extremes", "loads", "checks", "timing_s", "id", "admissible",
+                    "poses_evaluated", "feasible_samples", "extremes", "loads", "checks", "id", "admissible",
                     "pareto_rank", "crowding"},
                 "design " + std::to_string(i));
     expect_keys(d.at("spring"), {"n", "R", "r", "E", "G", "H0"}, "spring");
@@ -1099,6 +1099,7 @@ TEST(Results, JsonHasEveryDocumentedField) {
     EXPECT_TRUE(c.is_null() || c.is_number() || c == "inf") << c;
     EXPECT_EQ(c.is_null(), std::isnan(out.crowding[i]));
     // Each entry reads back as its evaluation.
+    EXPECT_FALSE(d.contains("timing_s")) << "run metadata: in the run record, not the result";
     expect_identical(evaluation_from_json(d), out.evaluations[i], "designs/" + std::to_string(i));
   }
   // The reference was not in the series: appended, outside the search.
@@ -1143,11 +1144,6 @@ TEST(Results, JsonHasEveryDocumentedField) {
   EXPECT_EQ(r.at("in_optimal_set"), false);
   EXPECT_EQ(r.at("is_selected"), false);
   EXPECT_EQ(r.at("evaluated_in_final_stage"), false);
-
-  expect_keys(j.at("timing"), {"wall_s", "evaluation_s_total", "evaluation_s_median"}, "timing");
-  EXPECT_GT(j.at("timing").at("wall_s").get<double>(), 0.0);
-  EXPECT_GT(j.at("timing").at("evaluation_s_total").get<double>(), 0.0);
-  EXPECT_LE(j.at("timing").at("evaluation_s_median").get<double>(), j.at("timing").at("evaluation_s_total").get<double>());
 }
 
 TEST(Results, ReferenceInsideTheSearchIsNotEvaluatedAgain) {
@@ -1180,7 +1176,7 @@ TEST(Results, SummaryNamesTheSelectedDesign) {
   const auto ref = report_reference(p, s, &out);
   const std::string text = results_summary(results_json(p, s, out, ref, quiet()));
   ASSERT_TRUE(out.selected && out.runner_up);
-  EXPECT_NE(text.find("problem zhang2020-as-published: 8 designs evaluated (enumerate, "), std::string::npos) << text;
+  EXPECT_NE(text.find("problem zhang2020-as-published: 8 designs evaluated (enumerate)"), std::string::npos) << text;
   EXPECT_NE(text.find("selected: " + design_text(out.evaluations[*out.selected].design)), std::string::npos) << text;
   EXPECT_NE(text.find("optimal set (" + std::to_string(out.optimal_set.size()) + "):"), std::string::npos) << text;
   EXPECT_NE(text.find("runner-up: " + design_text(out.evaluations[*out.runner_up].design)), std::string::npos) << text;
@@ -1197,19 +1193,19 @@ TEST(Results, LoadResultsChecksFormatAndVersion) {
   EXPECT_EQ(load_results(good), j);
 
   json other = j;
-  other["format"] = "springopt-results/2";
-  const std::string v2 = dir.write("v2.json", other.dump());
-  EXPECT_THROW_MSG(load_results(v2), v2 + ": /format: value \"springopt-results/2\": unsupported results format (this "
-                                          "springopt reads \"springopt-results/1\")");
+  other["format"] = "springopt-results/9";
+  const std::string v2 = dir.write("v9.json", other.dump());
+  EXPECT_THROW_MSG(load_results(v2), v2 + ": /format: value \"springopt-results/9\": unsupported results format (this "
+                                          "springopt reads \"springopt-results/2\" and \"springopt-results/1\")");
   const std::string problem = kProblems + "/zhang2020.json";
   EXPECT_THROW_MSG(load_results(problem), problem + ": /format: value \"springopt-problem/1\": unsupported results "
-                                                    "format (this springopt reads \"springopt-results/1\")");
+                                                    "format (this springopt reads \"springopt-results/2\" and \"springopt-results/1\")");
   const std::string plain = dir.write("plain.json", R"({"designs": []})");
   EXPECT_THROW_MSG(load_results(plain), plain + ": /format: value (missing): not a springopt results file (no "
-                                                "\"format\": \"springopt-results/1\")");
+                                                "\"format\": \"springopt-results/2\")");
   const std::string array = dir.write("array.json", "[1, 2]");
   EXPECT_THROW_MSG(load_results(array), array + ": /format: value [1,2]: not a springopt results file (no \"format\": "
-                                                "\"springopt-results/1\")");
+                                                "\"springopt-results/2\")");
   json partial = j;
   partial.erase("designs");
   const std::string nodesigns = dir.write("nodesigns.json", partial.dump());

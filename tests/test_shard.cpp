@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -17,15 +18,11 @@ const std::string kRoot = SPRINGOPT_SOURCE_DIR;
 
 int sh(const std::string& cmd) { return std::system(cmd.c_str()); }
 
-// The figures and decisions of a results file, without what legitimately differs between
-// runs (timings, thread counts, shard bookkeeping).
-nlohmann::json decisions(nlohmann::json j) {
-  for (auto& d : j["designs"]) d.erase("timing_s");
-  nlohmann::json ref = j["reference"];
-  return {{"designs", j["designs"]},       {"pareto_front", j["pareto_front"]},
-          {"optimal_set", j["optimal_set"]}, {"selected", j["selected"]["id"]},
-          {"runner_up", j["runner_up"]["id"]}, {"reference", ref.is_null() ? ref : ref["id"]},
-          {"stages", j["stages"]},           {"checks_summary", j["checks_summary"]}};
+std::string bytes(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace
@@ -52,9 +49,13 @@ TEST(Shard, GnuParallelShardsMergeToTheOneProcessResult) {
   const std::string merged = (dir / "merged.json").string();
   ASSERT_EQ(sh(kCli + " merge " + parts + "2.json " + parts + "0.json " + parts + "1.json --out " + merged + " >/dev/null"), 0);
 
-  const nlohmann::json a = springopt::read_json_file(one), b = springopt::read_json_file(merged);
-  EXPECT_EQ(a["designs"].size(), 24u);
-  EXPECT_EQ(decisions(a), decisions(b));
+  // Byte-identical: threads, timings and the list of parts are in the run records beside
+  // the files (RESULTS.json.run), never in the results (docs/RESULTS-FORMAT.md).
+  const std::string a = bytes(one), b = bytes(merged);
+  EXPECT_EQ(springopt::read_json_file(one)["designs"].size(), 24u);
+  EXPECT_TRUE(a == b) << "the merge of 3 shards differs from the one-process run (" << a.size() << " against " << b.size()
+                      << " bytes)";
+  EXPECT_EQ(springopt::read_json_file(dir / "merged.json.run").at("merged_from").size(), 3u);
   // A shard really holds a part only.
   const nlohmann::json p0 = springopt::read_json_file(parts + "0.json");
   EXPECT_EQ(p0["stages"][0]["members"].size(), 8u);
@@ -66,5 +67,25 @@ TEST(Shard, GnuParallelShardsMergeToTheOneProcessResult) {
             0);
   EXPECT_NE(sh(kCli + " merge " + parts + "0.json " + parts + "1.json --out " + (dir / "x.json").string() + " 2>/dev/null"), 0);
   EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
+  std::filesystem::remove_all(dir);
+}
+
+// The same with relative paths as a user types them (the problem, its stock list resolved
+// against the problem's folder, the parts): the merge writes every path as the parts
+// recorded it, so the bytes are those of the one-process run.
+TEST(Shard, MergeOfRelativePathsIsByteIdentical) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("springopt_test_shard_rel_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string in_root = "cd " + kRoot + " && " + kCli;
+  const std::string d = dir.string();
+  ASSERT_EQ(sh(in_root + " optimise problems/example-stock.json --threads 2 --quiet --out " + d + "/one.json >/dev/null"), 0);
+  for (const char* k : {"0", "1"})
+    ASSERT_EQ(sh(in_root + " optimise problems/example-stock.json --shard " + k + "/2 --threads 1 --quiet --out " + d +
+                 "/part" + k + ".json >/dev/null"),
+              0);
+  ASSERT_EQ(sh("cd " + d + " && " + kCli + " merge part1.json part0.json --out merged.json >/dev/null"), 0);
+  EXPECT_TRUE(bytes(d + "/one.json") == bytes(d + "/merged.json"));
   std::filesystem::remove_all(dir);
 }

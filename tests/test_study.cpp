@@ -188,7 +188,7 @@ TEST_F(Study, ResultsFileHoldsTheReportedFields) {
   const auto ref = report_reference(staged_->problem, staged_->spec, &o);
   const nlohmann::json j = results_json(staged_->problem, staged_->spec, o, ref, RunOptions{});
   for (const char* k : {"format", "springopt_version", "problem", "model", "search", "designs", "stages",
-                        "pareto_front", "optimal_set", "selected", "runner_up", "reference", "timing"})
+                        "pareto_front", "optimal_set", "selected", "runner_up", "reference"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["reference"]["label"], "the paper's choice");
   EXPECT_FALSE(j["reference"]["margin_of_selected"].is_null());

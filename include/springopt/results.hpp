@@ -12,7 +12,9 @@
 
 namespace springopt {
 
-constexpr const char* kResultsFormat = "springopt-results/1";
+/// Written by this springopt; kResultsFormatV1 (full rows only, timings inside) is still read.
+constexpr const char* kResultsFormat = "springopt-results/2";
+constexpr const char* kResultsFormatV1 = "springopt-results/1";
 
 /// Where the reference design stands against the selection (nullopt if none declared).
 struct ReferenceReport {
@@ -33,7 +35,8 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
 
 /// A few lines for a human: the verdict paragraph (verdict.hpp), then the selected design,
 /// optimal set, A_w, min f_J, runner-up margin, the reference and why the others are out.
-std::string results_summary(const nlohmann::json& results);
+/// The wall time comes from `run` (the run record, run_record.hpp) when given.
+std::string results_summary(const nlohmann::json& results, const nlohmann::json& run = nlohmann::json());
 
 /// "n=10,material=4,R=0.015,r=0.0015[,H0=…][ (part P)]" of a design object.
 std::string design_text(const nlohmann::json& design);

@@ -8,6 +8,7 @@
 #include "springopt/expect.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/results.hpp"
+#include "springopt/run_record.hpp"
 
 namespace springopt::cli {
 namespace {
@@ -58,7 +59,7 @@ int run_check(int argc, char** argv) {
     throw InputError("expected exactly one PROBLEM.json or RESULTS.json argument (see springopt check --help)");
   const std::string file = a.positional[0];
   const nlohmann::json doc = read_json_file(file);
-  const bool is_results = doc.is_object() && doc.contains("format") && doc.at("format") == kResultsFormat;
+  const bool is_results = doc.is_object() && doc.contains("format") && (doc.at("format") == kResultsFormat || doc.at("format") == kResultsFormatV1);
   if (is_results && a.value("out")) throw InputError("--out: only a PROBLEM.json is run; " + file + " is a results file");
 
   RebuiltRun run;
@@ -101,7 +102,13 @@ int run_check(int argc, char** argv) {
                            " pass, " + std::to_string(failing) + " fail, " + std::to_string(known) +
                            " known disagreements (reported, not failing)\n";
   if (auto j = a.value("junit")) write_file_atomically(*j, junit_xml(v, run.problem.name));
-  if (auto o = a.value("out")) write_file_atomically(*o, results.dump(1) + "\n");
+  if (auto o = a.value("out")) {
+    const std::string out_text = results.dump(1) + "\n";
+    write_file_atomically(*o, out_text);
+    RunOptions ro;
+    ro.threads = a.integer("threads", 1, 1024).value_or(0);
+    write_file_atomically(run_record_file(*o), optimise_run_record(run.out, ro, out_text).dump(1) + "\n");
+  }
   std::fwrite(text.data(), 1, text.size(), stdout);
   return failing ? 1 : 0;
 }

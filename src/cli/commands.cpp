@@ -13,6 +13,7 @@
 #include "springopt/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/results.hpp"
+#include "springopt/run_record.hpp"
 #include "springopt/search.hpp"
 
 namespace springopt::cli {
@@ -219,8 +220,13 @@ int run_optimise(int argc, char** argv) {
   SearchOutcome out = run_search(p, spec, ro);
   const auto ref = report_reference(p, spec, &out);
   const nlohmann::json j = results_json(p, spec, out, ref, ro);
-  emit(a, j.dump(1) + "\n");
-  if (a.value("out")) std::fputs(results_summary(j).c_str(), stdout);
+  const std::string text = j.dump(1) + "\n";
+  emit(a, text);
+  if (auto file = a.value("out")) {  // threads and timings go beside the result (run_record.hpp)
+    const nlohmann::json run = optimise_run_record(out, ro, text);
+    write_file_atomically(run_record_file(*file), run.dump(1) + "\n");
+    std::fputs(results_summary(j, run).c_str(), stdout);
+  }
   return 0;
 }
 
@@ -238,11 +244,17 @@ int run_merge(int argc, char** argv) {
   const Args a = checked_out(parse_args(argc, argv, 2, {"out"}, {}));
   if (a.positional.empty()) throw InputError("merge needs the partial result files (see springopt merge --help)");
   if (!a.value("out")) throw InputError("merge needs --out RESULTS.json");
+  const auto t0 = std::chrono::steady_clock::now();
   std::vector<nlohmann::json> parts;
   for (const std::string& f : a.positional) parts.push_back(load_results(f));
   const nlohmann::json j = merge_results(parts, a.positional);
-  emit(a, j.dump(1) + "\n");
-  std::fputs(results_summary(j).c_str(), stdout);
+  parts.clear();
+  const std::string text = j.dump(1) + "\n";
+  emit(a, text);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json run = merge_run_record(a.positional, wall, text);
+  write_file_atomically(run_record_file(*a.value("out")), run.dump(1) + "\n");
+  std::fputs(results_summary(j, run).c_str(), stdout);
   return 0;
 }
 

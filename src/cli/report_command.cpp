@@ -12,6 +12,7 @@
 #include "springopt/output_file.hpp"
 #include "springopt/report.hpp"
 #include "springopt/results.hpp"
+#include "springopt/run_record.hpp"
 #include "springopt/types.hpp"
 
 namespace springopt::cli {
@@ -68,7 +69,12 @@ int run_report(int argc, char** argv) {
   if (gnuplot.empty()) throw InputError("gnuplot not found: install it with `apt-get install gnuplot-nox`");
   o.gnuplot = gnuplot;
 
-  const nlohmann::json results = load_results(a.positional[0]);
+  nlohmann::json results = load_results(a.positional[0]);
+  // Threads and timings are run metadata, in the run record beside the file (run_record.hpp).
+  if (const auto run = matching_run_record(a.positional[0])) {
+    results["timing"] = run->at("timing");
+    if (run->contains("threads")) results["search"]["threads"] = run->at("threads");
+  }
   const nlohmann::json& shard = results.at("search").at("shard");
   if (shard.at("count").get<long long>() > 1)
     throw InputError(input_error_message(a.positional[0], "/search/shard", shard,
