@@ -69,9 +69,6 @@ add_library(springopt_lib
   src/reasons.cpp
   src/verdict.cpp
   src/datasheet.cpp
-  src/report.cpp
-  src/report/front_table.cpp
-  src/report/html.cpp
   src/expect.cpp
   src/tolerance.cpp
 )
@@ -84,9 +81,28 @@ target_link_libraries(springopt_lib
   PRIVATE GSL::gsl Threads::Threads NLopt::nlopt Pagmo::pagmo fmt::fmt)
 target_compile_options(springopt_lib PRIVATE -Wall -Wextra -Wpedantic)
 
+# The design-review report (include/springopt/report.hpp, docs/REPORT.md): its own library
+# above springopt_lib, one file per job in src/report/ (docs/ARCHITECTURE.md).
+add_library(springopt_report
+  src/report/format.cpp
+  src/report/rows.cpp
+  src/report/gnuplot.cpp
+  src/report/html.cpp
+  src/report/front_table.cpp
+  src/report/pareto_figures.cpp
+  src/report/stage_figures.cpp
+  src/report/design_figures.cpp
+  src/report/checks_figure.cpp
+  src/report/page.cpp
+  src/report/folder.cpp
+)
+add_library(springopt::report ALIAS springopt_report)
+target_link_libraries(springopt_report PUBLIC springopt_lib PRIVATE Threads::Threads)
+target_compile_options(springopt_report PRIVATE -Wall -Wextra -Wpedantic)
+
 # The command-line tool.
 add_executable(springopt src/cli/main.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
-target_link_libraries(springopt PRIVATE springopt_lib)
+target_link_libraries(springopt PRIVATE springopt_report springopt_lib)
 target_compile_options(springopt PRIVATE -Wall -Wextra -Wpedantic)
 
 if(SPRINGOPT_BUILD_TESTS)
@@ -137,6 +153,9 @@ if(SPRINGOPT_BUILD_TESTS)
   # The independent oracle (tests/oracle/, shares no code with src/) for test_oracle.
   target_sources(test_oracle PRIVATE tests/oracle/helix_energy.cpp tests/oracle/workspace.cpp)
   target_include_directories(test_oracle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # The tests of the report link its library.
+  target_link_libraries(test_report PRIVATE springopt_report)
+  target_link_libraries(test_report_tables PRIVATE springopt_report)
   target_link_libraries(test_oracle PRIVATE GSL::gsl)
   # The beam finite elements (tests/fe/) for test_fe, and the comparison tool of
   # docs/MODEL.md §3.5 (build/fe_compare [--areas]).

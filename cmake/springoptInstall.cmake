@@ -1,6 +1,6 @@
 # Installation (docs/INSTALL.md): `cmake --install build --prefix P` puts the public headers,
-# the library, the CLI, springoptConfig.cmake (+ version file, exported target
-# springopt::springopt), springopt.pc and the shipped problems and catalogues under P.
+# the library, the report's library, the CLI, springoptConfig.cmake (+ version file, exported
+# targets springopt::springopt and springopt::report), springopt.pc and the shipped problems and catalogues under P.
 # Included at the end of the top-level CMakeLists.txt, after every target is defined.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -13,8 +13,9 @@ target_include_directories(springopt_lib PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 set_target_properties(springopt_lib PROPERTIES EXPORT_NAME springopt)
+set_target_properties(springopt_report PROPERTIES EXPORT_NAME report)
 set_target_properties(springopt PROPERTIES EXPORT_NAME cli)
-install(TARGETS springopt_lib EXPORT springoptTargets
+install(TARGETS springopt_lib springopt_report EXPORT springoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -38,7 +39,12 @@ set(_springopt_dep_table
   "fmt::fmt|fmt|fmt|"
   "fmt::fmt-header-only|fmt|fmt|"
   "TBB::tbb|TBB|tbb|")
+# The report's library (springopt_report) links springopt_lib and what it names here too.
 get_target_property(_springopt_links springopt_lib LINK_LIBRARIES)
+get_target_property(_springopt_report_links springopt_report LINK_LIBRARIES)
+list(APPEND _springopt_links ${_springopt_report_links})
+list(REMOVE_DUPLICATES _springopt_links)
+list(REMOVE_ITEM _springopt_links springopt_lib)
 get_target_property(_springopt_iface springopt_lib INTERFACE_LINK_LIBRARIES)
 get_target_property(_springopt_type springopt_lib TYPE)
 set(SPRINGOPT_CONFIG_DEPENDENCIES "")
@@ -75,7 +81,7 @@ foreach(_lib IN LISTS _springopt_links)
     endif()
   endforeach()
   if(NOT _known)
-    message(FATAL_ERROR "cmake/springoptInstall.cmake: springopt_lib links ${_lib}; add its package to _springopt_dep_table")
+    message(FATAL_ERROR "cmake/springoptInstall.cmake: springopt_lib or springopt_report links ${_lib}; add its package to _springopt_dep_table")
   endif()
 endforeach()
 

@@ -1,11 +1,13 @@
 // A consumer of an installed springopt (tests/consumer/run.cmake builds it against a tree
 // installed into a temporary prefix): evaluates the paper's design and checks its axial
-// rate against the closed form G d^4 / (8 D^3 n), D = 2R, d = 2r, written out here.
+// rate against the closed form G d^4 / (8 D^3 n), D = 2R, d = 2r, written out here; and links
+// the report's library (springopt::report) by asking it for a program that does not exist.
 #include <cmath>
 #include <cstdio>
 
 #include <springopt/evaluate.hpp>
 #include <springopt/figures.hpp>
+#include <springopt/report.hpp>
 #include <springopt/version.hpp>
 
 int main(int argc, char** argv) {
@@ -16,5 +18,6 @@ int main(int argc, char** argv) {
   const double expected = G * std::pow(d, 4) / (8 * std::pow(D, 3) * n), rate = springopt::figure(e, "rate_model");
   std::printf("springopt %s: A_w = %.7g m*rad, rate_model = %.6g N/m, closed form %.6g N/m\n", SPRINGOPT_VERSION,
               e.workspace.A_w, rate, expected);
-  return std::abs(rate - expected) <= 1e-12 * expected && e.workspace.A_w > 0 ? 0 : 1;
+  const bool report_linked = springopt::find_program("/nonexistent/springopt-consumer-gnuplot").empty();
+  return std::abs(rate - expected) <= 1e-12 * expected && e.workspace.A_w > 0 && report_linked ? 0 : 1;
 }

@@ -1,0 +1,339 @@
+// The report's design figures (figures.hpp): the selected (or reference) design
+// re-evaluated in the problem over a grid of the workspace.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "figures.hpp"
+#include "style.hpp"
+#include "springopt/evaluate.hpp"
+#include "springopt/joint.hpp"
+#include "springopt/results.hpp"
+#include "springopt/workspace.hpp"
+
+namespace springopt::report_detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// workspace_map over the problem's domain in θ-chunks (for threads and progress).
+std::vector<MapRow> chunked_map(const Problem& p, const Spring& s, int ny, int nt, int threads, bool progress,
+                                const std::string& what) {
+  const Limits& lim = p.limits;
+  auto theta_at = [&](int i) { return lim.theta_min + (lim.theta_max - lim.theta_min) * i / nt; };
+  const int per = std::max(1, std::min(8, nt / 16));
+  std::vector<std::pair<int, int>> chunks;
+  for (int c0 = 0; c0 < nt; c0 += per) chunks.emplace_back(c0, std::min(nt, c0 + per));
+  const std::size_t col = static_cast<std::size_t>(ny + 1);
+  std::vector<MapRow> out(col * static_cast<std::size_t>(nt + 1));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex mu;
+  std::exception_ptr error;
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t k = next++;
+      if (k >= chunks.size()) return;
+      try {
+        const auto [c0, c1] = chunks[k];
+        Limits lc = lim;
+        lc.theta_min = theta_at(c0);
+        lc.theta_max = theta_at(c1);
+        const std::vector<MapRow> part = workspace_map(p.joint, s, lc, p.model.spring, ny, c1 - c0);
+        const int keep = c1 == nt ? c1 - c0 + 1 : c1 - c0;
+        std::copy(part.begin(), part.begin() + static_cast<std::ptrdiff_t>(col * keep), out.begin() + static_cast<std::ptrdiff_t>(col * c0));
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        next = chunks.size();
+        return;
+      }
+      const std::size_t n = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(mu);
+        std::fprintf(stderr, "\rspringopt report: workspace map of %s: %3d%% (%zu/%zu theta chunks)", what.c_str(),
+                     static_cast<int>(100.0 * n / chunks.size()), n, chunks.size());
+        std::fflush(stderr);
+      }
+    }
+  };
+  int nthreads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  nthreads = std::min<int>(nthreads, static_cast<int>(chunks.size()));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < nthreads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (progress) std::fputs("\n", stderr);
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
+}  // namespace
+
+
+std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, const DesignContext& dc,
+                                const ReportOptions& o, std::vector<std::string>* notes, double* map_s,
+                                std::vector<std::pair<std::string, std::string>>* facts) {
+  std::vector<Fig> figs;
+  const Problem& p = *rp.problem;
+  const Row& row = *dc.row;
+  const Evaluation recorded = evaluation_from_json(results.at("designs").at(row.id));
+  const std::string who = "design #" + std::to_string(row.id) + " (" + dc.label + ")";
+  Spring s;
+  try {
+    s = make_spring(p, recorded.design, rp.source + ": design #" + std::to_string(row.id));
+  } catch (const InputError& e) {
+    notes->push_back("Figures of " + who + ": omitted, the design does not fit the problem: " + e.what());
+    return figs;
+  }
+  if (s.E != recorded.spring.E || s.G != recorded.spring.G || s.H0 != recorded.spring.H0)
+    notes->push_back("For " + who + ", the problem's material data differ from the results (E/G = " + fmt(s.E / 1e9) + "/" +
+                     fmt(s.G / 1e9) + " GPa now, " + fmt(recorded.spring.E / 1e9) + "/" + fmt(recorded.spring.G / 1e9) +
+                     " GPa recorded); the figures use the problem's.");
+  // A cheap consistency check: re-evaluate A_w with the problem's options.
+  const Evaluation again = evaluate_design(p, recorded.design, rp.source);
+  const double tol = 4.0 * (std::max(0.0, recorded.workspace.A_w_error) + std::max(0.0, again.workspace.A_w_error)) +
+                     1e-12 * std::abs(recorded.workspace.A_w);
+  const bool agrees = std::abs(again.workspace.A_w - recorded.workspace.A_w) <= tol;
+  facts->push_back({dc.label + ": A_w re-evaluated from the problem",
+                    fmt(again.workspace.A_w, 8) + " m·rad (recorded " + fmt(recorded.workspace.A_w, 8) + "): " +
+                        (agrees ? "agrees" : "DIFFERS: the problem is not the one the results were computed with")});
+  if (!agrees)
+    notes->push_back("For " + who + ", A_w re-evaluated from the problem (" + fmt(again.workspace.A_w, 8) +
+                     ") differs from the recorded value (" + fmt(recorded.workspace.A_w, 8) + ").");
+
+  const Limits& lim = p.limits;
+  const int ny = o.map_ny, nt = o.map_ntheta;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<MapRow> map = chunked_map(p, s, ny, nt, o.threads, o.progress, who);
+  *map_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::string design_line = dc.label + " #" + std::to_string(row.id) + ": " + design_text(row) + ", " +
+                                  material_text(row) + ", H0=" + fmt(s.H0) + " m";
+  const std::string grid_line = model_line(results) + "; map " + std::to_string(ny) + " × " + std::to_string(nt) + " cells (y × θ)";
+  const double dth = (lim.theta_max - lim.theta_min) / nt, dyy = (lim.y_max - lim.y_min) / ny;
+  const std::string mapfile = dc.role + "-map.dat";
+
+  // The map's data file (shared by three figures).
+  std::map<Reason, std::size_t> counts;
+  double fmin = kNaN, fmax = kNaN, fpos = kNaN, jmin = kNaN, jmax = kNaN;
+  std::size_t fzero = 0;
+  std::ostringstream d;
+  d << "# workspace map of " << who << ", " << design_text(row) << ": " << (nt + 1) << " theta x "
+    << (ny + 1) << " y nodes, y fastest; one block per theta\n"
+    << "# columns: theta[rad] y[m] dy=y-H0[m] reason_code red green blue f[SI] fJ[SI, NaN if infeasible] T1[N] T2[N]\n"
+    << "# reason codes:";
+  for (const ReasonStyle& rs : kReasons) d << " " << static_cast<int>(rs.reason) << "=" << to_string(rs.reason);
+  d << "\n";
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    const MapRow& m = map[i];
+    if (i && i % static_cast<std::size_t>(ny + 1) == 0) d << "\n";
+    const ReasonStyle& rs = style_of(m.reason);
+    ++counts[m.reason];
+    const bool feas = m.reason == Reason::feasible;
+    const double f = m.mech.spring.f;
+    const double fj = feas && m.mech.has_joint_stiffness ? m.mech.joint.f : kNaN;
+    if (std::isfinite(f)) {
+      fmin = std::isnan(fmin) ? f : std::min(fmin, f);
+      if (f > 0) fpos = std::isnan(fpos) ? f : std::min(fpos, f);
+      else ++fzero;
+      fmax = std::isnan(fmax) ? f : std::max(fmax, f);
+    }
+    if (std::isfinite(fj)) {
+      jmin = std::isnan(jmin) ? fj : std::min(jmin, fj);
+      jmax = std::isnan(jmax) ? fj : std::max(jmax, fj);
+    }
+    d << dat(m.pose.theta) << ' ' << dat(m.pose.y) << ' ' << dat(m.pose.y - s.H0) << ' ' << static_cast<int>(m.reason) << ' '
+      << rs.r << ' ' << rs.g << ' ' << rs.b << ' ' << dat(f) << ' ' << dat(fj) << ' ' << dat(m.mech.T.x()) << ' '
+      << dat(m.mech.T.y()) << '\n';
+  }
+  const std::string mapdata = d.str();
+  const std::size_t nodes = map.size();
+  const double domain = (lim.theta_max - lim.theta_min) * (lim.y_max - lim.y_min);
+  const double grid_area = domain * static_cast<double>(counts[Reason::feasible]) / static_cast<double>(nodes);
+  const std::string range = "set xrange [" + dat(lim.theta_min - dth / 2) + ":" + dat(lim.theta_max + dth / 2) + "]\n";
+  const std::string degrees = "set x2label 'θ [°]'\nset link x2 via x*180/pi inverse x*pi/180\nset x2tics 10\nset xtics nomirror\n";
+
+  // 1. The workspace coloured by reason (paper Figure 9).
+  {
+    Fig f;
+    f.meta.stem = dc.role + "-workspace";
+    f.meta.section = "design";
+    f.meta.data_files = {mapfile};
+    f.extra_top = 2.6;
+    f.files = {{mapfile, mapdata}};
+    f.meta.title = "Workspace of" + who + " in the (θ, y) plane, by the reason of each pose";
+    f.title = "Workspace in the (θ, y) plane: feasibility of each pose";
+    f.subtitles = {design_line, grid_line};
+    std::ostringstream b;
+    b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'y, height of the platform centre [m]'\n" << degrees << range
+      << "set yrange [" << dat(lim.y_min - dyy / 2) << ":" << dat(lim.y_max + dyy / 2) << "]\n"
+      << "set key outside right top Left reverse spacing 1.3 title 'reason (first violated rule)'\n"
+      << "set format y '%.3f'\n";
+    if (o.tension_theta >= lim.theta_min && o.tension_theta <= lim.theta_max)
+      b << "set arrow 1 from " << dat(o.tension_theta) << ", graph 0 to " << dat(o.tension_theta)
+        << ", graph 1 nohead dt 2 lw 2 lc rgb 'black' front\n";
+    b << "plot '" << mapfile << "' using 1:2:5:6:7 with rgbimage notitle";
+    for (const ReasonStyle& rs : kReasons) {
+      const std::size_t c = counts[rs.reason];
+      if (!c) continue;
+      b << ", \\\n  keyentry with boxes fs solid 1.0 fc rgb '" << rs.colour << "' title "
+        << gq(std::string(rs.text) + ": " + std::to_string(c) + " (" + fmt(100.0 * c / nodes, 3) + " %)") << " noenhanced";
+    }
+    if (o.tension_theta >= lim.theta_min && o.tension_theta <= lim.theta_max)
+      b << ", \\\n  keyentry with lines dt 2 lw 2 lc rgb 'black' title " << gq("θ = " + fmt(o.tension_theta) + " rad (tension plot)")
+        << " noenhanced";
+    b << "\n";
+    f.body = b.str();
+    f.meta.caption = "Every node of a " + std::to_string(nt + 1) + " × " + std::to_string(ny + 1) +
+                     " grid over the problem's (θ, y) domain, evaluated by workspace_map and coloured by the first "
+                     "feasibility rule it violates (green: feasible; as the paper's Figure 9). Feasible fraction × domain "
+                     "area = " + fmt(grid_area, 5) + " m·rad, against the recorded A_w = " + fmt(row.A_w, 6) + " ± " +
+                     fmt(row.A_w_error, 2) + " m·rad of the adaptive integration (the grid count is only a coarse check).";
+    figs.push_back(f);
+  }
+
+  // 2. Cable tensions over y at one θ (paper Figure 6b/d).
+  {
+    double th = o.tension_theta;
+    if (!(th >= lim.theta_min && th <= lim.theta_max)) {
+      notes->push_back("Tension plot: θ = " + fmt(th) + " rad is outside the domain; using " + fmt(0.5 * (lim.theta_min + lim.theta_max)) + " rad.");
+      th = 0.5 * (lim.theta_min + lim.theta_max);
+    }
+    const int N = std::max(11, o.tension_samples);
+    std::ostringstream td;
+    td << "# cable tensions of " << who << " at theta = " << dat(th) << " rad\n"
+       << "# index 0 columns: y[m] T1[N] T2[N] feasible reason_code\n";
+    double lo = 0.0, hi = lim.T_max;
+    bool clipped = false;
+    std::vector<std::pair<double, double>> feasible;
+    const double step = (lim.y_max - lim.y_min) / (N - 1);
+    for (int i = 0; i < N; ++i) {
+      const double y = lim.y_min + (lim.y_max - lim.y_min) * i / (N - 1);
+      const PoseMechanics pm = evaluate_pose(p.joint, s, p.model.spring, Pose{y, th}, false);
+      const Reason rsn = classify(lim, pm);
+      const bool feas = rsn == Reason::feasible;
+      td << dat(y) << ' ' << dat(pm.T.x()) << ' ' << dat(pm.T.y()) << ' ' << (feas ? 1 : 0) << ' ' << static_cast<int>(rsn) << '\n';
+      for (double t : {pm.T.x(), pm.T.y()})
+        if (std::isfinite(t)) {
+          lo = std::min(lo, t);
+          hi = std::max(hi, t);
+        }
+      if (feas) {
+        if (!feasible.empty() && std::abs(feasible.back().second - (y - step / 2)) < 1e-9 * step + 1e-15) feasible.back().second = y + step / 2;
+        else feasible.emplace_back(y - step / 2, y + step / 2);
+      }
+    }
+    td << "\n\n# index 1: feasible y intervals (sample spacing): y_lo y_hi\n";
+    for (auto& [a, b2] : feasible) td << dat(std::max(a, lim.y_min)) << ' ' << dat(std::min(b2, lim.y_max)) << '\n';
+    const double ylo = std::max(lo, -0.5 * lim.T_max), yhi = std::min(hi, 1.6 * lim.T_max);
+    clipped = ylo > lo || yhi < hi;
+    const double pad = 0.05 * (yhi - ylo);
+    Fig f;
+    f.meta.stem = dc.role + "-tensions";
+    f.meta.section = "design";
+    const std::string tf = dc.role + "-tensions.dat";
+    f.meta.data_files = {tf};
+    f.files = {{tf, td.str()}};
+    f.meta.title = "Cable tensions of" + who + " over y at θ = " + fmt(th) + " rad";
+    f.title = "Cable tensions T_1, T_2 over y at θ = " + fmt(th) + " rad (" + fmt(th * 180 / kPi, 3) + "°)";
+    f.subtitles = {design_line, model_line(results) + "; " + std::to_string(N) + " samples in y"};
+    std::ostringstream b;
+    b << "set xlabel 'y, height of the platform centre [m]'\nset ylabel 'cable tension [N]'\n"
+      << "set xrange [" << dat(lim.y_min) << ":" << dat(lim.y_max) << "]\n"
+      << "set yrange [" << dat(ylo - pad) << ":" << dat(yhi + pad) << "]\n"
+      << "set grid lc rgb '#dddddd'\nset format x '%.3f'\nset key below Left reverse maxrows 2 width 3\nset bmargin 7\n"
+      << "set style fill transparent solid 0.18 noborder\n"
+      << "plot ";
+    if (!feasible.empty())
+      b << "'" << tf << "' index 1 using (($1+$2)/2):(0):1:2:(" << dat(ylo - pad) << "):(" << dat(yhi + pad)
+        << ") with boxxyerror lc rgb '#2ca02c' title 'feasible poses at this θ', \\\n  ";
+    b << "'" << tf << "' index 0 using 1:2 with lines lw 2.5 lc rgb '#1f77b4' title 'T_1 (cable 1, A_1 = (−a, 0))', \\\n"
+      << "  '' index 0 using 1:3 with lines lw 2.5 lc rgb '#ff7f0e' title 'T_2 (cable 2, A_2 = (a, 0))', \\\n"
+      << "  " << dat(lim.T_min) << " with lines dt 2 lw 1.5 lc rgb 'black' title " << gq("T_{min} = " + fmt(lim.T_min) + " N") << ", \\\n"
+      << "  " << dat(lim.T_max) << " with lines dt 4 lw 1.5 lc rgb '#d62728' title " << gq("T_{max} = " + fmt(lim.T_max) + " N") << "\n";
+    f.body = b.str();
+    f.meta.caption = "Tensions T1, T2 [N] of the two cables that balance the spring at θ = " + fmt(th) + " rad, for " +
+                     std::to_string(N) + " heights y across the domain (as the paper's Figure 6b/d), with the limits "
+                     "T_min and T_max of the problem; shaded: the poses that meet every feasibility rule. Gaps are "
+                     "singular poses (tensions undefined)." +
+                     (clipped ? " The tension axis is clipped to [−0.5, 1.6] × T_max; the data file has the full values." : "");
+    figs.push_back(f);
+  }
+
+  // 3. Spring index f over (θ, Δy) (paper Figure 5).
+  {
+    const bool logf = std::isfinite(fpos) && fmax / fpos > 20.0;
+    Fig f;
+    f.meta.stem = dc.role + "-spring-index";
+    f.meta.section = "design";
+    f.meta.data_files = {mapfile};
+    f.extra_top = 2.6;
+    f.meta.title = "Spring stiffness index f of" + who + " over (θ, Δy)";
+    f.title = "Spring stiffness index f over (θ, Δy = y − H_0)";
+    f.subtitles = {design_line, grid_line};
+    std::ostringstream b;
+    b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'Δy = y − H_0, compression [m]'\n" << degrees << range
+      << "set yrange [" << dat(lim.y_min - s.H0 - dyy / 2) << ":" << dat(lim.y_max - s.H0 + dyy / 2) << "]\n"
+      << kPalette << "set cblabel 'f = k_t · k_r [SI]" << (logf ? ", log scale" : "") << "' offset char 1.5,0\n" << (logf ? "set logscale cb\n" + log_cbtics(fpos, fmax) : "")
+      << "set format y '%.3f'\nset format cb '%.4g'\n"
+      << "plot '" << mapfile << "' using 1:3:8 with image notitle\n";
+    f.body = b.str();
+    f.meta.caption = "Homogenised stiffness index f = k_t·k_r of the spring's stiffness K (eq. 14) at every grid node, "
+                     "feasible or not, against θ and the compression Δy = y − H0 (as the paper's Figure 5, drawn as a "
+                     "heat map). Range " + human(fmin, 4) + " … " + human(fmax, 4) + " (SI units)" +
+                     (logf ? "; logarithmic colour scale" + (fzero ? std::string(", on which the ") + std::to_string(fzero) +
+                                                                         " node(s) with f = 0 are blank"
+                                                                   : std::string())
+                           : std::string()) + ".";
+    figs.push_back(f);
+  }
+
+  // 4. Joint stiffness index f_J over the workspace.
+  {
+    Fig f;
+    f.meta.stem = dc.role + "-joint-index";
+    f.meta.section = "design";
+    f.meta.data_files = {mapfile};
+    f.extra_top = 2.6;
+    f.meta.title = "Joint stiffness index f_J of" + who + " over the workspace";
+    f.title = "Joint stiffness index f_J over the feasible workspace";
+    f.subtitles = {design_line, grid_line};
+    const bool logcb = std::isfinite(jmin) && jmin > 0 && jmax / jmin > 20.0;
+    std::ostringstream b;
+    b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'y, height of the platform centre [m]'\n" << degrees << range
+      << "set yrange [" << dat(lim.y_min - dyy / 2) << ":" << dat(lim.y_max + dyy / 2) << "]\n"
+      << kPalette << "set cblabel 'f_J = k_{Jt} · k_{Jr} [SI]" << (logcb ? ", log scale" : "") << "' offset char 1.5,0\n"
+      << (logcb ? "set logscale cb\n" + log_cbtics(jmin, jmax) : "") << "set format y '%.3f'\nset format cb '%.3g'\n"
+      << "set key below Left reverse\nset bmargin 6\n";
+    const bool pose_ok = std::isfinite(row.fJ_theta) && std::isfinite(row.fJ_y);
+    if (counts[Reason::feasible] == 0) {
+      b << "set label 'no feasible pose on this grid' at graph 0.5, graph 0.5 center front\n";
+      b << "plot '" << mapfile << "' using 1:2:($9) with image notitle, 1/0 notitle\n";
+    } else {
+      if (pose_ok)
+        b << "set label 1 '' at " << dat(row.fJ_theta) << "," << dat(row.fJ_y) << " point pt 6 ps 2.5 lw 2.5 lc rgb '" << kSelected << "' front\n";
+      b << "plot '" << mapfile << "' using 1:2:9 with image notitle";
+      if (pose_ok)
+        b << ", \\\n  keyentry with points pt 6 ps 2.5 lw 2.5 lc rgb '" << kSelected << "' title "
+          << gq("pose of the recorded min f_J = " + human(row.min_fJ, 6) + " (θ = " + fmt(row.fJ_theta, 4) + " rad, y = " +
+                fmt(row.fJ_y, 4) + " m)") << " noenhanced";
+      b << "\n";
+    }
+    f.body = b.str();
+    f.meta.caption = "Homogenised joint stiffness index f_J = k_Jt·k_Jr of the Cartesian stiffness K_J (eqs. 20–23) at the "
+                     "feasible grid nodes; infeasible poses are left blank. Grid range " + human(jmin, 4) + " … " +
+                     human(jmax, 4) + (logcb ? " (logarithmic colour scale)" : "") +
+                     "; the ring marks the pose of the recorded min f_J, which the workspace analysis locates on its "
+                     "finer boundary samples.";
+    figs.push_back(f);
+  }
+  return figs;
+}
+
+}  // namespace springopt::report_detail

@@ -1,0 +1,346 @@
+// The report's HTML page (write_report, report.hpp): runs the figure writers of
+// figures.hpp, gnuplot on each figure, and writes index.html around the figures.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "figures.hpp"
+#include "folder.hpp"
+#include "front_table.hpp"
+#include "gnuplot.hpp"
+#include "html.hpp"
+#include "springopt/verdict.hpp"
+
+namespace springopt {
+
+using namespace report_detail;
+
+namespace {
+
+using report_html::table;
+
+std::vector<std::string> design_cells(const Row& r) {
+  return {std::to_string(r.id), fmt(r.n), fmt(r.material), fmt(r.R), fmt(r.r), fmt(r.H0), human(r.A_w, 6),
+          human(r.A_w_error, 2), human(r.A_xy, 5), human(r.min_fJ, 7),
+          !r.searched ? "— (not searched)" : !r.admissible_text.empty() ? r.admissible_text : r.admissible ? "yes" : "no"};
+}
+const std::vector<std::string> kDesignHead = {"id", "n", "material", "R [m]", "r [m]", "H0 [m]", "A_w [m·rad]", "± [m·rad]",
+                                              "A_xy [m²]", "min f_J [SI]", "admissible"};
+
+std::string margin_table(const json& results, const json& other, const std::vector<Row>& rows, const Marks& mk) {
+  if (!other.is_object() || !other.contains("margin_of_selected") || !mk.selected) return "";
+  const json& m = other.at("margin_of_selected");
+  std::vector<std::vector<std::string>> body;
+  const auto oid = id_of(other);
+  // A lexicographic rule's criteria; a front rule's objectives (it has no criteria).
+  json by = results.value("selection_rule", json::object()).value("criteria", json::array());
+  if (by.empty()) by = results.value("objectives", json::array());
+  auto value = [&](const Row& r, const std::string& fig) {
+    if (fig == "A_w") return r.A_w;
+    if (fig == "min_fJ") return r.min_fJ;
+    return num(r.figures, fig.c_str());
+  };
+  for (const json& c : by) {
+    const std::string fig = c.value("figure", std::string("?"));
+    const double sel = value(rows[*mk.selected], fig);
+    const double oth = oid && *oid < rows.size() ? value(rows[*oid], fig) : kNaN;
+    body.push_back({fig + " (" + c.value("sense", std::string("?")) + ")", human(sel, 8), human(oth, 8), human(num(m, fig.c_str()), 4),
+                    human(num(m, (fig + "_relative").c_str()), 3),
+                    m.contains(fig + "_tied") && m.at(fig + "_tied").is_boolean() ? (m.at(fig + "_tied").get<bool>() ? "tied" : "not tied") : "—"});
+  }
+  return table({"criterion", "selected", "this design", "margin (selected − this)", "relative", "tie rule"}, body);
+}
+
+std::string tie_text(const json& tie) {
+  const std::string k = tie.value("kind", std::string("none"));
+  if (k == "none") return "exact equality only";
+  if (k == "error_estimate") return "within the error estimates (|a − b| ≤ err_a + err_b)";
+  if (k == "relative") return "relative tolerance " + fmt(num(tie, "value"));
+  if (k == "absolute") return "absolute tolerance " + fmt(num(tie, "value"));
+  return k;
+}
+
+std::string figure_html(const ReportFigure& f, int number) {
+  std::ostringstream s;
+  s << "<figure id=\"" << f.stem << "\">\n<a href=\"" << f.stem << ".svg\"><img src=\"" << f.stem << ".png\" alt=\""
+    << html(f.title) << "\"></a>\n<figcaption><b>Figure " << number << ".</b> " << html(f.caption) << " <span class=\"files\">Files: <a href=\""
+    << f.stem << ".png\">" << f.stem << ".png</a>, <a href=\"" << f.stem << ".svg\">" << f.stem << ".svg</a>, <a href=\"" << f.stem
+    << ".gp\">" << f.stem << ".gp</a>";
+  for (const auto& d : f.data_files) s << ", <a href=\"" << d << "\">" << d << "</a>";
+  s << ".</span></figcaption>\n</figure>\n";
+  return s.str();
+}
+
+const char* kCss =
+    "body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222;line-height:1.4}"
+    "h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}"
+    "table{border-collapse:collapse;margin:.6em 0;font-size:.9em}th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left}"
+    "th{background:#f0f0f0}tr.sel td{background:#fde0e0}tr.ref td{background:#fff0dc}"
+    "figure{margin:1.2em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.9em;color:#333}"
+    ".files{color:#666}.note{background:#fff6d6;border-left:4px solid #e0b000;padding:.4em .8em;margin:.4em 0}"
+    "pre{background:#f6f6f6;padding:.6em;white-space:pre-wrap}code{background:#f3f3f3}";
+
+}  // namespace
+
+ReportOutcome write_report(const json& results, const ReportProblem& rp, const ReportOptions& o, const std::string& dir_name) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(dir_name);
+  ReportOutcome out;
+  std::vector<Row> rows = rows_of(results.at("designs"));
+  for (Row& r : rows) r.admissible_text = admissibility_text(results, results.at("designs").at(r.id));
+  {
+    std::set<std::size_t> members;
+    for (const json& st : results.at("stages"))
+      for (std::size_t id : ids_of(st.value("members", json::array()))) members.insert(id);
+    for (Row& r : rows) r.searched = members.count(r.id) > 0;
+  }
+  const Marks mk = marks_of(results);
+  for (const std::string& n : rp.notes) out.notes.push_back(n);
+
+  std::vector<Fig> figs;
+  for (auto& f : pareto_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
+  for (auto& f : stage_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
+  std::vector<std::pair<std::string, std::string>> facts;
+  if (rp.problem) {
+    std::vector<DesignContext> designs;
+    if (mk.selected && *mk.selected < rows.size()) designs.push_back({"selected", "selected design", &rows[*mk.selected]});
+    else out.notes.push_back("Design figures: the results have no selected design.");
+    if (mk.reference && *mk.reference < rows.size() && !(mk.selected && *mk.selected == *mk.reference))
+      designs.push_back({"reference", mk.reference_label, &rows[*mk.reference]});
+    for (const DesignContext& dc : designs)
+      for (auto& f : design_figures(results, rp, dc, o, &out.notes, &out.map_s, &facts)) figs.push_back(std::move(f));
+  } else {
+    out.notes.push_back("Design figures (workspace, tensions, spring index, joint index): omitted, no problem to re-evaluate "
+                        "the selected design in (see above).");
+  }
+  for (auto& f : checks_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
+
+  // Data, scripts, images.
+  for (const Fig& f : figs) {
+    for (const auto& [name, text] : f.files) write_text(dir / name, text);
+    write_text(dir / (f.meta.stem + ".gp"), script_of(f));
+  }
+  for (const Fig& f : figs) {
+    const std::string warn = run_gnuplot(o.gnuplot, dir, f.meta.stem);
+    if (!warn.empty()) out.notes.push_back("gnuplot, " + f.meta.stem + ".gp: " + warn);
+    out.figures.push_back(f.meta);
+  }
+  const std::string gp_version = gnuplot_version(o.gnuplot, dir);
+
+  // index.html
+  std::ostringstream h;
+  const std::string name = problem_name(results);
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Design review: " << html(name)
+    << " (springopt)</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n";
+  h << "<h1>Design review of the spring of a cable-driven hybrid joint: " << html(name) << "</h1>\n";
+  h << "<p class=\"verdict\"><strong>" << html(verdict(results)) << "</strong></p>\n";
+  const json& pr = results.at("problem");
+  const json doc = pr.is_object() ? pr.value("document", json::object()) : json::object();
+  if (doc.is_object() && doc.contains("description") && doc.at("description").is_string())
+    h << "<p>" << html(doc.at("description").get<std::string>()) << "</p>\n";
+  std::vector<std::vector<std::string>> info = {
+      {"problem", name},
+      {"problem file (as recorded)", pr.is_object() ? pr.value("file", std::string("?")) : "?"},
+      {"results file", o.results_file.empty() ? "—" : o.results_file},
+      {"results written by", "springopt " + results.value("springopt_version", std::string("?"))},
+      {"report written by", std::string("springopt ") + SPRINGOPT_VERSION + ", " + gp_version},
+      {"model options", model_line(results).substr(7)},
+      {"search", results.contains("search") ? results.at("search").value("method", std::string("?")) + " over a " +
+                                                   results.at("search").value("space", std::string("?")) + " space (" +
+                                                   results.at("search").value("source", std::string("?")) + ")"
+                                             : "?"},
+      {"designs evaluated", std::to_string(rows.size())},
+      {"design figures computed in", rp.problem ? rp.source : "— (no problem)"}};
+  for (const auto& [k, v] : facts) info.push_back({k, v});
+  h << table({"", ""}, info);
+  if (!out.notes.empty()) {
+    h << "<h2 id=\"notes\">Notes</h2>\n";
+    for (const std::string& n : out.notes) h << "<p class=\"note\">" << html(n) << "</p>\n";
+  }
+
+  // Why the designs that are out are out (docs/RESULTS-FORMAT.md, reasons_summary).
+  if (results.contains("reasons_summary") && results.at("reasons_summary").is_array() &&
+      !results.at("reasons_summary").empty()) {
+    h << "<h2 id=\"reasons\">Why designs are out</h2>\n<p>Each rule with the number of designs it puts out (a design "
+         "can fail several); every design's own reasons, with its value and limit, are in the results file under "
+         "<code>designs[i].reasons</code>.</p>\n";
+    std::vector<std::vector<std::string>> body;
+    for (const json& r : results.at("reasons_summary"))
+      body.push_back({std::to_string(r.value("designs", 0)), r.value("rule", std::string("?")), r.value("kind", std::string("?")),
+                      r.value("status", std::string("?"))});
+    h << table({"designs", "rule", "kind", "status"}, body);
+  }
+
+  // Selection.
+  h << "<h2 id=\"selection\">Selection</h2>\n";
+  const json rule = results.value("selection_rule", json::object());
+  std::vector<std::vector<std::string>> crit;
+  int ci = 1;
+  for (const json& c : rule.value("criteria", json::array()))
+    crit.push_back({std::to_string(ci++), c.value("figure", std::string("?")), c.value("sense", std::string("?")) == "max" ? "larger is better" : "smaller is better",
+                    tie_text(c.value("tie", json::object()))});
+  h << "<p>Rule: " << html(rule.value("rule", std::string("?"))) << " — the criteria in order; a design stays in the running while it "
+       "ties with the leader of each criterion.</p>\n"
+    << table({"#", "figure", "sense", "ties"}, crit);
+  std::vector<std::vector<std::string>> oc;
+  for (const json& ob : results.value("objectives", json::array())) oc.push_back({"objective (Pareto front)", ob.value("figure", std::string("?")) + " " + ob.value("sense", std::string("?"))});
+  for (const json& c : results.value("constraints", json::array()))
+    oc.push_back({"constraint", c.value("figure", std::string("?")) + " " + c.value("op", std::string("?")) + " " + fmt(num(c, "value"))});
+  if (oc.empty() || results.value("constraints", json::array()).empty()) oc.push_back({"constraints", "none"});
+  h << table({"", ""}, oc);
+  if (mk.selected && *mk.selected < rows.size()) {
+    const Row& s = rows[*mk.selected];
+    h << "<h3>Selected design</h3>\n<p><b>#" << s.id << ": " << html(design_text(s)) << "</b>"
+      << (std::isfinite(s.E) ? ", E/G = " + fmt(s.E / 1e9, 4) + "/" + fmt(s.G / 1e9, 4) + " GPa" : std::string()) << ".</p>\n"
+      << table(kDesignHead, {design_cells(s)});
+    if (std::isfinite(s.fJ_theta)) h << "<p>min f_J is reached at θ = " << fmt(s.fJ_theta, 5) << " rad, y = " << fmt(s.fJ_y, 5) << " m.</p>\n";
+    h << "<p>Explanation of the selection:</p>\n<pre>" << html(results.at("selected").value("explanation", std::string("—"))) << "</pre>\n";
+    const std::string sheet = report_html::datasheet_table(results.at("designs").at(s.id));
+    if (!sheet.empty()) h << "<h4>Spring data sheet of the selected design</h4>\n" << sheet;
+  } else {
+    h << "<p class=\"note\">No admissible design: nothing was selected.</p>\n";
+  }
+  h << "<h3>Optimal set (" << mk.optimal.size() << ")</h3>\n<p>The designs that tie with the leader on every criterion; the first is selected.</p>\n";
+  {
+    std::vector<std::vector<std::string>> body;
+    for (std::size_t id : mk.optimal)
+      if (id < rows.size()) body.push_back(design_cells(rows[id]));
+    h << table(kDesignHead, body);
+  }
+  if (mk.runner_up && *mk.runner_up < rows.size()) {
+    h << "<h3>Runner-up</h3>\n<p>#" << *mk.runner_up << ": " << html(design_text(rows[*mk.runner_up])) << "</p>\n"
+      << table(kDesignHead, {design_cells(rows[*mk.runner_up])}) << "<p>Margins of the selected design over the runner-up:</p>\n"
+      << margin_table(results, results.at("runner_up"), rows, mk);
+  }
+  if (mk.reference && *mk.reference < rows.size()) {
+    const json& ref = results.at("reference");
+    h << "<h3>Reference: " << html(mk.reference_label) << "</h3>\n<p>#" << *mk.reference << ": " << html(design_text(rows[*mk.reference]))
+      << ". In the optimal set: " << (ref.value("in_optimal_set", false) ? "yes" : "no") << "; selected: " << (ref.value("is_selected", false) ? "yes" : "no")
+      << "; evaluated in the final stage: " << (ref.value("evaluated_in_final_stage", false) ? "yes" : "no") << ".</p>\n"
+      << table(kDesignHead, {design_cells(rows[*mk.reference])}) << "<p>Margins of the selected design over the reference:</p>\n"
+      << margin_table(results, ref, rows, mk);
+  }
+
+  int number = 1;
+  auto section_figs = [&](const std::string& section) {
+    for (const ReportFigure& f : out.figures)
+      if (f.section == section) h << figure_html(f, number++);
+  };
+  h << "<h2 id=\"pareto\">Pareto front</h2>\n";
+  section_figs("pareto");
+  h << report_html::front_table(results);
+
+  // Stages.
+  h << "<h2 id=\"stages\">Stages</h2>\n";
+  const json& stages = results.at("stages");
+  for (std::size_t si = 0; si < stages.size(); ++si) {
+    const json& st = stages.at(si);
+    const std::vector<std::size_t> members = ids_of(st.value("members", json::array()));
+    const std::vector<std::string> vary = varying_parameters(results.at("designs"), members);
+    std::string vs;
+    for (const auto& v : vary) vs += (vs.empty() ? "" : ", ") + v;
+    h << "<h3>" << html(st.value("name", "stage " + std::to_string(si + 1))) << "</h3>\n";
+    const auto ssel = id_of(st.value("selected", json()));
+    const auto srun = id_of(st.value("runner_up", json()));
+    std::string opt;
+    for (std::size_t id : ids_of(st.value("optimal_set", json::array()))) opt += (opt.empty() ? "#" : ", #") + std::to_string(id);
+    h << table({"", ""}, {{"designs", std::to_string(members.size())},
+                          {"varying", vs.empty() ? "none" : vs},
+                          {"selected", ssel && *ssel < rows.size() ? "#" + std::to_string(*ssel) + ": " + design_text(rows[*ssel]) : "none"},
+                          {"runner-up", srun && *srun < rows.size() ? "#" + std::to_string(*srun) + ": " + design_text(rows[*srun]) : "none"},
+                          {"optimal set", opt.empty() ? "none" : opt}});
+    h << "<pre>" << html(st.value("explanation", std::string())) << "</pre>\n";
+    // Members: all of a small stage, the best 30 by A_w of a large one.
+    std::vector<std::size_t> show;
+    for (std::size_t id : members)
+      if (id < rows.size()) show.push_back(id);
+    const std::size_t limit = 60;
+    bool cut = false;
+    if (show.size() > limit) {
+      std::stable_sort(show.begin(), show.end(), [&](std::size_t a, std::size_t b) {
+        const double x = rows[a].A_w, y = rows[b].A_w;
+        return std::isnan(y) ? !std::isnan(x) : x > y;
+      });
+      show.resize(30);
+      cut = true;
+    }
+    h << "<details" << (cut ? "" : " open") << "><summary>" << (cut ? "The 30 designs with the largest A_w of " + std::to_string(members.size()) + " (all are in the results file)" : "All " + std::to_string(members.size()) + " designs of the stage")
+      << "</summary>\n<table>\n<tr>";
+    for (const auto& c : kDesignHead) h << "<th>" << html(c) << "</th>";
+    h << "</tr>\n";
+    for (std::size_t id : show) {
+      const bool is_sel = ssel && *ssel == id, is_ref = mk.reference && *mk.reference == id;
+      h << "<tr" << (is_sel ? " class=\"sel\"" : is_ref ? " class=\"ref\"" : "") << ">";
+      for (const auto& c : design_cells(rows[id])) h << "<td>" << html(c) << "</td>";
+      h << "</tr>\n";
+    }
+    h << "</table></details>\n";
+    section_figs("stage" + std::to_string(si + 1));
+  }
+
+  h << "<h2 id=\"design\">The selected design in the joint</h2>\n";
+  if (rp.problem) {
+    h << "<p>Recomputed from the problem (" << html(rp.source) << ") on a " << o.map_ntheta + 1 << " × " << o.map_ny + 1
+      << " grid of (θ, y) nodes.</p>\n";
+  } else {
+    h << "<p class=\"note\">Not available: no problem to re-evaluate the design in (see Notes). Pass <code>--problem PROBLEM.json</code>.</p>\n";
+  }
+  section_figs("design");
+
+  h << "<h2 id=\"checks\">Manufacturability checks</h2>\n";
+  bool any_checks = false;
+  for (const Row& r : rows) any_checks = any_checks || !r.checks.is_null();
+  if (!any_checks) {
+    h << "<p class=\"note\">The designs in this results file carry no manufacturability checks (no \"checks\" object per "
+         "design), so there is no checks figure.</p>\n";
+  } else {
+    section_figs("checks");
+    if (mk.selected && *mk.selected < rows.size() && !rows[*mk.selected].checks.is_null()) {
+      std::vector<std::vector<std::string>> body;
+      const json& cs = rows[*mk.selected].checks;
+      for (auto it = cs.begin(); it != cs.end(); ++it) {
+        const json& c = it.value();
+        body.push_back({it.key(), human(num(c, "value"), 5), c.value("relation", std::string("")), human(num(c, "limit"), 5),
+                        c.is_object() ? c.value("unit", std::string("")) : "", c.is_object() ? c.value("status", std::string("?")) : "?",
+                        c.is_object() && c.value("advisory", false) ? "advisory" : "", c.is_object() ? c.value("basis", std::string("")) : ""});
+      }
+      h << "<h3>Checks of the selected design</h3>\n" << table({"check", "value", "relation", "limit", "unit", "status", "", "basis"}, body);
+    } else {
+      h << "<p class=\"note\">The selected design carries no checks.</p>\n";
+    }
+  }
+
+  if (results.contains("nlopt") && results.at("nlopt").is_array()) {
+    h << "<h2 id=\"nlopt\">NLopt</h2>\n";
+    std::vector<std::vector<std::string>> body;
+    for (const json& n : results.at("nlopt")) {
+      const json co = n.value("continuous_optimum", json::object());
+      body.push_back({std::to_string(n.value("material", 0)), n.value("global_algorithm", std::string()) + " → " + n.value("local_algorithm", std::string()),
+                      n.value("global_result_name", std::string()) + " / " + n.value("local_result_name", std::string()),
+                      std::to_string(n.value("evaluations", 0)), "n=" + fmt(num(co, "n")) + ", R=" + fmt(num(co, "R")) + ", r=" + fmt(num(co, "r")),
+                      fmt(num(co, "objective"))});
+    }
+    h << table({"material", "algorithms", "results", "evaluations", "continuous optimum", "objective"}, body);
+  }
+
+  h << "<h2 id=\"timing\">Timings</h2>\n";
+  const json tm = results.value("timing", json::object());
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  h << table({"", ""}, {{"optimisation wall time", human(num(tm, "wall_s"), 4) + " s"},
+                        {"evaluations, total", human(num(tm, "evaluation_s_total"), 4) + " s"},
+                        {"evaluation, median", human(num(tm, "evaluation_s_median"), 4) + " s"},
+                        {"threads", results.contains("search") ? std::to_string(results.at("search").value("threads", 0)) : "?"},
+                        {"report: workspace maps", fmt(out.map_s, 3) + " s"},
+                        {"report: total (before this page)", fmt(out.wall_s, 3) + " s"}});
+  h << "<h2 id=\"files\">Files</h2>\n<p>Every figure is in this folder as PNG and SVG, with the gnuplot script (<code>.gp</code>) "
+       "and the data (<code>.dat</code>) it was drawn from: run <code>gnuplot NAME.gp</code> here to draw it again. "
+       "docs/REPORT.md of springopt describes each figure.</p>\n";
+  h << "</body>\n</html>\n";
+  write_text(dir / "index.html", h.str());
+  write_text(dir / kMarker, std::string("springopt report ") + SPRINGOPT_VERSION + "\n");
+  return out;
+}
+
+}  // namespace springopt
