@@ -43,6 +43,7 @@ add_library(springopt_lib
   src/json_util.cpp
   src/json_limits.cpp
   src/output_file.cpp
+  src/markup.cpp
   src/bounds.cpp
   src/digest.cpp
   src/evaluate.cpp

@@ -9,6 +9,7 @@
 
 #include "springopt/json_util.hpp"
 #include "springopt/results.hpp"
+#include "markup.hpp"
 
 namespace springopt {
 namespace {
@@ -545,23 +546,7 @@ std::string verdict_lines(const std::vector<Verdict>& v) {
 
 namespace {
 
-std::string xml_escape(const std::string& t) {
-  std::string o;
-  for (char ch : t) {
-    switch (ch) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default:
-        // Control characters other than tab and line ends are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') o += ' ';
-        else o += ch;
-    }
-  }
-  return o;
-}
+std::string xml_escape(const std::string& t) { return escape_markup(t, Markup::xml); }
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "../src/report/front_table.hpp"
+#include "../src/markup.hpp"
 
 namespace {
 
@@ -57,4 +58,18 @@ TEST(ReportTables, NoFrontNoTableAndMissingDataSheetValuesShowAsADash) {
   const std::string sheet = springopt::report_html::datasheet_table(design(0, 0.01, 0.2, 41.0));
   EXPECT_NE(sheet.find("41 / 39 / — mm"), std::string::npos);  // D_mm absent
   EXPECT_EQ(springopt::report_html::datasheet_table(json::object()), "");
+}
+
+// The one escape of the report's HTML and the JUnit XML (src/markup.cpp), against the
+// entities HTML and XML 1.0 predefine: HTML keeps ' and control characters as they are (the
+// report's pages have always done so); XML writes ' as &apos; and blanks the control
+// characters XML 1.0 does not allow (all below 0x20 but tab, LF, CR).
+TEST(Markup, HtmlEscapesAmpersandAnglesAndQuoteAndKeepsTheRest) {
+  EXPECT_EQ(springopt::escape_markup("a&b<c>d\"e'f\tg\x01h", springopt::Markup::html),
+            "a&amp;b&lt;c&gt;d&quot;e'f\tg\x01h");
+}
+
+TEST(Markup, XmlAlsoEscapesTheApostropheAndBlanksTheControlCharactersXmlForbids) {
+  EXPECT_EQ(springopt::escape_markup("<a href='x'>&\x01\t\n\r\x1f</a>", springopt::Markup::xml),
+            "&lt;a href=&apos;x&apos;&gt;&amp; \t\n\r &lt;/a&gt;");
 }

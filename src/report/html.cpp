@@ -2,21 +2,11 @@
 
 #include <sstream>
 
+#include "../markup.hpp"
+
 namespace springopt::report_html {
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string escape(const std::string& s) { return escape_markup(s, Markup::html); }
 
 std::string table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& body) {
   std::ostringstream s;
