@@ -158,18 +158,24 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
   const double grid_area = domain * static_cast<double>(counts[Reason::feasible]) / static_cast<double>(nodes);
   const std::string range = "set xrange [" + dat(lim.theta_min - dth / 2) + ":" + dat(lim.theta_max + dth / 2) + "]\n";
   const std::string degrees = "set x2label 'θ [°]'\nset link x2 via x*180/pi inverse x*pi/180\nset x2tics 10\nset xtics nomirror\n";
-
-  // 1. The workspace coloured by reason (paper Figure 9).
-  {
+  // The frame of the three figures drawn from the map's data file (θ on x, degrees on x2).
+  auto map_figure = [&](const std::string& stem, const std::string& meta_title, const std::string& title) {
     Fig f;
-    f.meta.stem = dc.role + "-workspace";
+    f.meta.stem = dc.role + "-" + stem;
     f.meta.section = "design";
     f.meta.data_files = {mapfile};
     f.extra_top = 2.6;
-    f.files = {{mapfile, mapdata}};
-    f.meta.title = "Workspace of" + who + " in the (θ, y) plane, by the reason of each pose";
-    f.title = "Workspace in the (θ, y) plane: feasibility of each pose";
+    f.meta.title = meta_title;
+    f.title = title;
     f.subtitles = {design_line, grid_line};
+    return f;
+  };
+
+  // 1. The workspace coloured by reason (paper Figure 9).
+  {
+    Fig f = map_figure("workspace", "Workspace of" + who + " in the (θ, y) plane, by the reason of each pose",
+                       "Workspace in the (θ, y) plane: feasibility of each pose");
+    f.files = {{mapfile, mapdata}};
     std::ostringstream b;
     b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'y, height of the platform centre [m]'\n" << degrees << range
       << "set yrange [" << dat(lim.y_min - dyy / 2) << ":" << dat(lim.y_max + dyy / 2) << "]\n"
@@ -269,14 +275,8 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
   // 3. Spring index f over (θ, Δy) (paper Figure 5).
   {
     const bool logf = std::isfinite(fpos) && fmax / fpos > 20.0;
-    Fig f;
-    f.meta.stem = dc.role + "-spring-index";
-    f.meta.section = "design";
-    f.meta.data_files = {mapfile};
-    f.extra_top = 2.6;
-    f.meta.title = "Spring stiffness index f of" + who + " over (θ, Δy)";
-    f.title = "Spring stiffness index f over (θ, Δy = y − H_0)";
-    f.subtitles = {design_line, grid_line};
+    Fig f = map_figure("spring-index", "Spring stiffness index f of" + who + " over (θ, Δy)",
+                       "Spring stiffness index f over (θ, Δy = y − H_0)");
     std::ostringstream b;
     b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'Δy = y − H_0, compression [m]'\n" << degrees << range
       << "set yrange [" << dat(lim.y_min - s.H0 - dyy / 2) << ":" << dat(lim.y_max - s.H0 + dyy / 2) << "]\n"
@@ -296,14 +296,8 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
 
   // 4. Joint stiffness index f_J over the workspace.
   {
-    Fig f;
-    f.meta.stem = dc.role + "-joint-index";
-    f.meta.section = "design";
-    f.meta.data_files = {mapfile};
-    f.extra_top = 2.6;
-    f.meta.title = "Joint stiffness index f_J of" + who + " over the workspace";
-    f.title = "Joint stiffness index f_J over the feasible workspace";
-    f.subtitles = {design_line, grid_line};
+    Fig f = map_figure("joint-index", "Joint stiffness index f_J of" + who + " over the workspace",
+                       "Joint stiffness index f_J over the feasible workspace");
     const bool logcb = std::isfinite(jmin) && jmin > 0 && jmax / jmin > 20.0;
     std::ostringstream b;
     b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'y, height of the platform centre [m]'\n" << degrees << range
