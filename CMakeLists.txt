@@ -16,12 +16,16 @@ option(SPRINGOPT_BUILD_BENCH "Build the benchmarks" OFF)
 option(SPRINGOPT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPRINGOPT_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 if(SPRINGOPT_SANITIZE OR SPRINGOPT_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # Debug information comes with the build type (RelWithDebInfo: -g; tools/sanitize.sh --ci: none).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SPRINGOPT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# Extra options for the model's inner loops only (the per-pose physics). tools/sanitize.sh
+# --ci builds everything else at -O0 (fast to compile) and these at -O2 (fast to run).
+set(SPRINGOPT_HOT_FLAGS "" CACHE STRING "Extra compile options for the physics sources (e.g. -O2)")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -75,6 +79,12 @@ add_library(springopt_lib
   src/tolerance.cpp
 )
 add_library(springopt::springopt ALIAS springopt_lib)
+if(SPRINGOPT_HOT_FLAGS)
+  separate_arguments(springopt_hot_flags UNIX_COMMAND "${SPRINGOPT_HOT_FLAGS}")
+  set_source_files_properties(src/spring.cpp src/stiffness_index.cpp src/joint.cpp src/workspace.cpp
+    src/refinement_limits.cpp src/evaluate.cpp src/workspace_stats.cpp
+    PROPERTIES COMPILE_OPTIONS "${springopt_hot_flags}")
+endif()
 set_target_properties(springopt_lib PROPERTIES OUTPUT_NAME springopt)
 target_include_directories(springopt_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_definitions(springopt_lib PUBLIC SPRINGOPT_VERSION="${PROJECT_VERSION}")

@@ -5,6 +5,7 @@ pkgs=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libgsl-dev nlohmann-json3-de
       libgtest-dev libbenchmark-dev gnuplot-nox parallel
       libpagmo-dev
       libfmt-dev
+      clang libclang-rt-14-dev
       pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${pkgs[@]}"; do
