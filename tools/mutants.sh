@@ -40,6 +40,9 @@ done
 mkdir -p "$work"
 tree="$work/tree"
 libdir="$build/CMakeFiles/springopt_lib.dir"
+# The report's own library (src/report/, target springopt_report), linked in as well.
+extra_libdirs=()
+[ -d "$build/CMakeFiles/springopt_report.dir/src" ] && extra_libdirs+=("$build/CMakeFiles/springopt_report.dir/src")
 [ -f "$build/libspringopt.a" ] && [ -d "$libdir" ] ||
   { echo "tools/mutants.sh: no Release build in $build (cmake -S . -B build && cmake --build build)" >&2; exit 2; }
 # Up to date: no library source newer than the library, no test source newer than its
@@ -72,7 +75,7 @@ flags="$(sed -n 's/^CXX_FLAGS = //p' "$libdir/flags.make")"
 defines="$(sed -n 's/^CXX_DEFINES = //p' "$libdir/flags.make")"
 includes="$(sed -n 's/^CXX_INCLUDES = //p' "$libdir/flags.make" | sed "s#-I$here/include#-I$tree/include#")"
 cxx="$(awk '{print $1; exit}' "$build/CMakeFiles/test_spring.dir/link.txt")"
-libs="$(tr ' ' '\n' <"$build/CMakeFiles/test_oracle.dir/link.txt" | grep -E '\.(a|so)|^-l' | grep -v libspringopt.a | tr '\n' ' ')"
+libs="$(tr ' ' '\n' <"$build/CMakeFiles/test_oracle.dir/link.txt" | grep -E '\.(a|so)|^-l' | grep -v -e libspringopt.a -e libspringopt_report.a | tr '\n' ' ')"
 mapfile -t test_objects < <(find "$build/CMakeFiles" -path '*/CMakeFiles/test_*.dir/*' -name '*.o' | sort)
 # The slow tests (ctest label `slow`): the gtest patterns of CMakeLists.txt.
 slow="$(python3 - "$here/CMakeLists.txt" <<'EOF'
@@ -93,7 +96,7 @@ link() {
   local mutated="$1" objs=() o
   while IFS= read -r o; do
     if [ -n "$mutated" ] && [ "$(basename "$o")" = "$(basename "$mutated")" ]; then objs+=("$mutated"); else objs+=("$o"); fi
-  done < <(find "$libdir/src" -name '*.o' | sort)  # src/ and its subfolders (src/report/)
+  done < <(find "$libdir/src" "${extra_libdirs[@]}" -name '*.o' | sort)  # src/ and src/report/
   nice "$cxx" $flags "${test_objects[@]}" "${objs[@]}" -o "$work/tests" $libs -lpthread >"$work/link.log" 2>&1
 }
 # Runs the program with a gtest filter; prints the failing tests. Returns 1 if any fails.
