@@ -67,6 +67,7 @@ add_library(springopt_lib
   src/results.cpp
   src/results_check.cpp
   src/run_record.cpp
+  src/compact_rows.cpp
   src/results_inputs.cpp
   src/reasons.cpp
   src/verdict.cpp

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "springopt/datasheet.hpp"
+#include "springopt/compact_rows.hpp"
 #include "springopt/front_selection.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/nsga2_search.hpp"
@@ -121,6 +121,7 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
                  {"source", s.space_source},
                  {"method", methods[static_cast<int>(s.method)]},
                  {"shard", {{"index", o.shard_index}, {"count", o.shard_count}}},
+                 {"detail", o.full_detail ? "full" : "compact"},
                  {"designs_evaluated", out.evaluations.size()}};
   nlohmann::json objectives = nlohmann::json::array(), constraints = nlohmann::json::array();
   for (const Objective& ob : s.objectives) objectives.push_back({{"figure", ob.figure}, {"sense", ob.maximise ? "max" : "min"}});
@@ -139,27 +140,6 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
                               {"switch", "/checks/default_constraints"}};
   j["selection_rule"] = to_json(s.selection);
 
-  nlohmann::json designs = nlohmann::json::array();
-  for (std::size_t i = 0; i < out.evaluations.size(); ++i) {
-    nlohmann::json d = to_json(out.evaluations[i]);
-    d.erase("timing_s");  // run metadata: in the run record (run_record.hpp), not the result
-    d["id"] = i;
-    d["admissible"] = static_cast<bool>(out.admissible[i]);
-    nlohmann::json reasons = to_json(exclusions(s, out.evaluations[i]));
-    if (!out.admissible[i] && reasons.empty())  // appended after the search (the reference)
-      reasons.push_back({{"kind", "not_searched"}, {"name", "search space"}, {"value", nullptr}, {"limit", nullptr},
-                         {"relation", ""}, {"status", "fail"}, {"source", "/reference"},
-                         {"rule", "not a member of the search space (evaluated as the reference only)"}});
-    d["reasons"] = reasons;
-    d["datasheet"] = to_json(datasheet(p, out.evaluations[i]));
-    d["advisories"] = to_json(advisories(s, out.evaluations[i]));
-    d["pareto_rank"] = out.pareto_rank[i];
-    d["crowding"] = std::isnan(out.crowding[i]) ? nlohmann::json()
-                    : std::isinf(out.crowding[i]) ? nlohmann::json("inf") : nlohmann::json(out.crowding[i]);
-    designs.push_back(std::move(d));
-  }
-  j["reasons_summary"] = reason_counts(designs);
-  j["designs"] = std::move(designs);
   if (s.method == Method::nsga2) j["search"]["nsga2"] = nsga2_json(s, out);  // nsga2_search.hpp
   // How many designs pass each maker's check (the paper's study does not constrain them).
   nlohmann::json summary = nlohmann::json::object();
@@ -222,6 +202,12 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
   } else {
     j["nlopt"] = nullptr;
   }
+  // Last, once every part that refers to designs by id is written: full detail for those
+  // designs, a compact row for the others (compact_rows.hpp).
+  const std::size_t n = out.evaluations.size();
+  nlohmann::json designs = design_rows(p, s, out, o.full_detail ? std::vector<bool>(n, true) : full_detail_ids(j, n));
+  j["reasons_summary"] = reason_counts(designs);
+  j["designs"] = std::move(designs);
   return j;
 }
 
@@ -302,9 +288,10 @@ Evaluation evaluation_from_json(const nlohmann::json& j) {
   w.A_xy = j.at("A_xy");
   w.A_xy_error = j.at("A_xy_error");
   w.min_fJ = num(j.at("min_fJ"));
-  w.min_fJ_pose = {num(j.at("min_fJ_pose").at("y")), num(j.at("min_fJ_pose").at("theta"))};
-  w.poses_evaluated = j.at("poses_evaluated");
-  w.feasible_samples = j.at("feasible_samples");
+  if (j.contains("min_fJ_pose")) w.min_fJ_pose = {num(j.at("min_fJ_pose").at("y")), num(j.at("min_fJ_pose").at("theta"))};
+  // A compact row (compact_rows.hpp) has no pose, cost or samples: NaN and 0 as for no workspace.
+  if (j.contains("poses_evaluated")) w.poses_evaluated = j.at("poses_evaluated");
+  if (j.contains("feasible_samples")) w.feasible_samples = j.at("feasible_samples");
   if (j.contains("refinement")) {  // written since issue 13 (optional in older files)
     const auto& rf = j.at("refinement");
     w.A_w_tol = rf.at("A_w_tol");
@@ -373,6 +360,7 @@ nlohmann::json load_results(const std::string& file) {
                                          "unsupported results format (this springopt reads \"" + std::string(kResultsFormat) + "\" and \"" +
                                              kResultsFormatV1 + "\")"));
   validate_results(j, file);
+  check_compact_rows(j, file);
   return j;
 }
 
@@ -403,25 +391,31 @@ nlohmann::json merge_results(const std::vector<nlohmann::json>& parts, const std
   const Problem p = merge_problem(parts, files, &spec);
   // Shard k holds designs k, k + N, k + 2N, … of the space, in order: interleave them back.
   std::vector<std::vector<Evaluation>> per(static_cast<std::size_t>(count));
+  std::vector<std::vector<std::size_t>> local(static_cast<std::size_t>(count));  // the part's own ids
   std::size_t total = 0;
   for (int k = 0; k < count; ++k) {
     const nlohmann::json& part = parts[slot[k]];
     for (std::size_t id : part.at("stages").at(0).at("members").get<std::vector<std::size_t>>())
-      per[k].push_back(evaluation_from_json(part.at("designs").at(id)));
+      per[k].push_back(evaluation_from_json(part.at("designs").at(id))), local[k].push_back(id);
     total += per[k].size();
   }
   SearchOutcome out;
+  std::vector<PartRow> source;  // where each merged design comes from
   for (std::size_t i = 0; i < total; ++i) {
     const std::size_t k = i % count, at = i / count;
     if (at >= per[k].size()) throw InputError(files[slot[k]] + ": holds fewer designs than its shard of the space");
-    out.evaluations.push_back(per[k][at]);
+    out.evaluations.push_back(std::move(per[k][at]));
+    source.push_back({static_cast<std::size_t>(slot[k]), local[k][at]});
   }
   std::vector<std::size_t> all(total);
   for (std::size_t i = 0; i < total; ++i) all[i] = i;
   out.stages.push_back({"all", all, {}});
   rank_and_select(spec, all, &out);
   const auto ref = report_reference(p, spec, &out);
-  nlohmann::json j = results_json(p, spec, out, ref, RunOptions{});
+  RunOptions detail;  // full detail for every design when the parts were written so
+  detail.full_detail = part_detail(parts, files) == "full";
+  nlohmann::json j = results_json(p, spec, out, ref, detail);
+  require_full_detail(j, parts, files, source);  // a design needed in full that a part kept compact
   // Every path as the parts recorded it (merge_problem resolved them to absolute paths and
   // checked that every part records the same inputs): the bytes of the one-process run.
   j["problem"]["file"] = first.at("problem").at("file");

@@ -4,6 +4,7 @@
 // InputError "FILE: PATH: value V: RULE", so no reader meets a raw nlohmann exception.
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "springopt/json_util.hpp"
 #include "springopt/results.hpp"
@@ -82,13 +83,23 @@ class Checker {
                     bool nullable = false) const {
     return integer(member(o, path, key), path + "/" + key, lo, hi, nullable);
   }
-  // A design id (index into "designs") or, when nullable, null.
-  void id(const json& o, const std::string& path, const char* key, bool nullable = false) const {
-    integer(member(o, path, key), path + "/" + key, 0, designs_ - 1, nullable);
+  // A design id (index into "designs") or, when nullable, null; `full`: of a design the
+  // file must keep in full detail (not a compact row).
+  void id(const json& o, const std::string& path, const char* key, bool nullable = false, bool full = false) const {
+    const long long i = integer(member(o, path, key), path + "/" + key, 0, designs_ - 1, nullable);
+    if (full && i >= 0) require_full(i, path + "/" + key, member(o, path, key));
   }
-  void ids(const json& o, const std::string& path, const char* key) const {
+  void ids(const json& o, const std::string& path, const char* key, bool full = false) const {
     const json& a = array(o, path, key);
-    for (std::size_t i = 0; i < a.size(); ++i) integer(a[i], path + "/" + key + "/" + std::to_string(i), 0, designs_ - 1);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const long long d = integer(a[i], path + "/" + key + "/" + std::to_string(i), 0, designs_ - 1);
+      if (full) require_full(d, path + "/" + key + "/" + std::to_string(i), a[i]);
+    }
+  }
+  void require_full(long long i, const std::string& path, const json& v) const {
+    if (compact_[static_cast<std::size_t>(i)])
+      fail(path, v, "refers to design " + std::to_string(i) + ", a compact row: a design the results refer to by id "
+                    "is kept in full detail");
   }
   void pose(const json& o, const std::string& path, const char* key) const {
     const json& p = object(o, path, key);
@@ -108,15 +119,20 @@ class Checker {
     number(d, at, "Rm", false, 0.0, true);
   }
 
+  // A row of "designs": full, or compact ("compact": true; compact_rows.hpp), which need
+  // not hold the pose, cost and samples but must hold its figures.
   void evaluation(const json& e, const std::string& at) const {
+    const bool compact = e.is_object() && e.contains("compact");
+    if (compact && e.at("compact") != true) fail(at + "/compact", e.at("compact"), "must be true (a compact row) or absent (a full row)");
     design(e, at);
     const json& sp = object(e, at, "spring");
     for (const char* k : {"n", "R", "r", "E", "G", "H0"}) number(sp, at + "/spring", k, false, 0.0);
     for (const char* k : {"A_w", "A_w_error", "A_xy", "A_xy_error"}) number(e, at, k, false, 0.0);
     number(e, at, "min_fJ", true);
-    pose(e, at, "min_fJ_pose");
-    integer(e, at, "poses_evaluated", 0, 1LL << 53);
-    integer(e, at, "feasible_samples", 0, 1LL << 53);
+    if (!compact || e.contains("min_fJ_pose")) pose(e, at, "min_fJ_pose");
+    if (!compact || e.contains("poses_evaluated")) integer(e, at, "poses_evaluated", 0, 1LL << 53);
+    if (!compact || e.contains("feasible_samples")) integer(e, at, "feasible_samples", 0, 1LL << 53);
+    if (compact) object(e, at, "figures");  // what its decisions are made of (checks: as for a full row)
     const json& x = object(e, at, "extremes");
     for (const char* k : {"y_feasible_min", "max_compression_force", "max_tension"}) number(x, at + "/extremes", k, true);
     if (e.contains("loads")) loads(e.at("loads"), at + "/loads");
@@ -208,7 +224,7 @@ class Checker {
 
   // A design summary (selected, runner_up, reference): its id, design and figures.
   void brief(const json& b, const std::string& at) const {
-    id(b, at, "id");
+    id(b, at, "id", false, true);
     design(b, at);
     for (const char* k : {"A_w", "A_w_error", "A_xy"}) number(b, at, k, false, 0.0);
     number(b, at, "min_fJ", true);
@@ -224,6 +240,9 @@ class Checker {
     object(j, "", "model", true);
     const json& designs = array(j, "", "designs");
     designs_ = static_cast<long long>(designs.size());
+    compact_.assign(designs.size(), false);
+    for (std::size_t i = 0; i < designs.size(); ++i)
+      compact_[i] = designs[i].is_object() && designs[i].contains("compact") && designs[i].at("compact") == true;
     const json& s = object(j, "", "search");
     string(s, "/search", "space");
     const json& method = member(s, "/search", "method");
@@ -234,6 +253,8 @@ class Checker {
     const long long count = integer(sh, "/search/shard", "count", 1, 1 << 30);
     integer(sh, "/search/shard", "index", 0, count - 1);
     integer(s, "/search", "designs_evaluated", designs_, designs_);
+    if (s.contains("detail") && s.at("detail") != "compact" && s.at("detail") != "full")
+      fail("/search/detail", s.at("detail"), "must be \"compact\" or \"full\"");
     for (const char* key : {"objectives", "constraints"}) {
       const json& a = array(j, "", key);
       for (std::size_t i = 0; i < a.size(); ++i)
@@ -260,7 +281,7 @@ class Checker {
       const json& st = stages[i];
       string(st, at, "name");
       ids(st, at, "members");
-      ids(st, at, "optimal_set");
+      ids(st, at, "optimal_set", true);
       const json& tied = array(st, at, "tied_sets");
       for (std::size_t k = 0; k < tied.size(); ++k) {
         const std::string tp = at + "/tied_sets/" + std::to_string(k);
@@ -268,11 +289,11 @@ class Checker {
         for (std::size_t m = 0; m < tied[k].size(); ++m) integer(tied[k][m], tp + "/" + std::to_string(m), 0, designs_ - 1);
       }
       string(st, at, "explanation", true);
-      id(st, at, "selected", true);
-      id(st, at, "runner_up", true);
+      id(st, at, "selected", true, true);
+      id(st, at, "runner_up", true, true);
     }
-    ids(j, "", "pareto_front");
-    ids(j, "", "optimal_set");
+    ids(j, "", "pareto_front", true);
+    ids(j, "", "optimal_set", true);
     const json& sel = object_or_null(j, "", "selected");
     if (!sel.is_null()) {
       brief(sel, "/selected");
@@ -320,6 +341,7 @@ class Checker {
  private:
   const std::string& file_;
   long long designs_ = 0;
+  std::vector<bool> compact_;  // by design id: a compact row
   const json null_;
 };
 

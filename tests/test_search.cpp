@@ -1045,7 +1045,8 @@ TEST(Results, JsonHasEveryDocumentedField) {
   SearchOutcome out = run_search(p, s, quiet());
   ASSERT_EQ(out.evaluations.size(), 8u);
   const auto ref = report_reference(p, s, &out);
-  const RunOptions o = quiet();
+  RunOptions o = quiet();
+  o.full_detail = true;  // every documented field of a full row (compact rows: tests/test_compact_rows.cpp)
   const json j = results_json(p, s, out, ref, o);
 
   expect_keys(j, {"format", "springopt_version", "problem", "model", "search", "objectives", "constraints",
@@ -1069,6 +1070,7 @@ TEST(Results, JsonHasEveryDocumentedField) {
                                   {"source", "inline"},
                                   {"method", "enumerate"},
                                   {"shard", {{"index", 0}, {"count", 1}}},
+                                  {"detail", "full"},
                                   {"designs_evaluated", 9}}));
   EXPECT_EQ(j.at("objectives"), json::parse(R"([{"figure": "A_w", "sense": "max"}, {"figure": "min_fJ", "sense": "max"}])"));
   EXPECT_EQ(j.at("constraints"),

@@ -56,6 +56,20 @@ TEST(Shard, GnuParallelShardsMergeToTheOneProcessResult) {
   EXPECT_TRUE(a == b) << "the merge of 3 shards differs from the one-process run (" << a.size() << " against " << b.size()
                       << " bytes)";
   EXPECT_EQ(springopt::read_json_file(dir / "merged.json.run").at("merged_from").size(), 3u);
+  // Compact rows (docs/RESULTS-FORMAT.md): in the parts and the merge alike, for the designs
+  // the results do not refer to; check reads them (a figure of a compact design, exactly).
+  const nlohmann::json m = springopt::read_json_file(merged);
+  const nlohmann::json* compact = nullptr;
+  for (const auto& d : m["designs"])
+    if (d.value("compact", false) && !compact) compact = &d;
+  ASSERT_NE(compact, nullptr) << "24 designs, a front of a few: most rows are compact";
+  const nlohmann::json& cd = (*compact)["design"];
+  const std::string design = "n=" + cd["n"].dump() + ",material=" + cd["material"].dump() + ",R=" + cd["R"].dump() +
+                             ",r=" + cd["r"].dump();
+  const std::string aw = (*compact)["A_w"].dump(), mass = (*compact)["figures"]["mass"].dump();
+  EXPECT_EQ(sh(kCli + " check " + merged + " --no-file-expectations --expect 'figure_range " + design + " A_w " + aw + " " +
+               aw + "' --expect 'figure_range " + design + " mass " + mass + " " + mass + "' >/dev/null"),
+            0);
   // A shard really holds a part only.
   const nlohmann::json p0 = springopt::read_json_file(parts + "0.json");
   EXPECT_EQ(p0["stages"][0]["members"].size(), 8u);

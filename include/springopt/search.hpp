@@ -130,6 +130,8 @@ struct RunOptions {
   bool progress = false;  ///< progress bar on stderr
   int shard_index = 0;    ///< evaluate only designs with index % shard_count == shard_index
   int shard_count = 1;
+  /// results_json: write every design in full detail (no compact rows; docs/RESULTS-FORMAT.md).
+  bool full_detail = false;
   /// Cancel hook (e.g. Ctrl-C in the Python module): polled by every worker before each
   /// evaluation of an enumeration, a stage, an NSGA-II batch or NLopt's snapping, on the
   /// calling thread as well; when it returns true the run stops and throws Cancelled.

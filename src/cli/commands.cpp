@@ -187,7 +187,8 @@ int run_map(int argc, char** argv) {
 // ---- optimise ----------------------------------------------------------------------------
 
 const char* kOptimiseHelp =
-    "usage: springopt optimise PROBLEM.json [--out RESULTS.json] [--threads N] [--shard K/N] [--quiet]\n"
+    "usage: springopt optimise PROBLEM.json [--out RESULTS.json] [--threads N] [--shard K/N] [--full-detail]\n"
+    "                          [--quiet]\n"
     "\n"
     "Runs the search the problem declares (/search: a product of series, a stock list, or\n"
     "continuous bounds with NLopt; enumeration, the paper's staged search or NLopt), applies\n"
@@ -197,17 +198,21 @@ const char* kOptimiseHelp =
     "  --threads N   worker threads (default: the problem's /search/threads, else all cores)\n"
     "  --shard K/N   evaluate only the K-th of N parts of an enumeration (0 <= K < N) and write\n"
     "                a partial result for 'springopt merge'\n"
+    "  --full-detail every design in full detail (default: full detail for the front, the\n"
+    "                optimal set, the selected, runner-up and reference designs, a compact row\n"
+    "                for the others; docs/RESULTS-FORMAT.md)\n"
     "  --quiet       no progress bar\n";
 
 int run_optimise(int argc, char** argv) {
   if (wants_help(argc, argv)) return std::fputs(kOptimiseHelp, stdout), 0;
-  const Args a = checked_out(parse_args(argc, argv, 2, {"out", "threads", "shard"}, {"quiet"}));
+  const Args a = checked_out(parse_args(argc, argv, 2, {"out", "threads", "shard"}, {"quiet", "full-detail"}));
   const Problem p = problem_arg(a, "optimise");
   if (!p.raw.contains("search")) throw InputError(p.file + ": /search: value (missing): optimise needs a search section");
   const SearchSpec spec = parse_search(p);
   RunOptions ro;
   ro.threads = a.integer("threads", 1, 1024).value_or(0);
   ro.progress = !a.flag("quiet");
+  ro.full_detail = a.flag("full-detail");
   if (auto sh = a.value("shard")) {
     const auto slash = sh->find('/');
     const auto n = slash == std::string::npos ? std::nullopt : parse_integer(sh->substr(slash + 1), 1, kMaxShards);
@@ -236,8 +241,10 @@ const char* kMergeHelp =
     "usage: springopt merge PART.json... --out RESULTS.json\n"
     "\n"
     "Combines the partial results of 'springopt optimise PROBLEM.json --shard K/N' (one file\n"
-    "per K, in any order) into the result of the one-process run: same designs, figures,\n"
-    "Pareto front, optimal set and selection. Written atomically; a summary goes to stdout.\n";
+    "per K, in any order) into the result of the one-process run, byte for byte. Written\n"
+    "atomically, with the run record RESULTS.json.run beside it; a summary goes to stdout.\n"
+    "Refused (exit 2) when the merged result needs in full detail a design that its shard\n"
+    "kept as a compact row: run the shards with --full-detail then (docs/PERFORMANCE.md).\n";
 
 int run_merge(int argc, char** argv) {
   if (wants_help(argc, argv)) return std::fputs(kMergeHelp, stdout), 0;

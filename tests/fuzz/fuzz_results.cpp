@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "springopt/compact_rows.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/results.hpp"
 
@@ -14,8 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const nlohmann::json j = springopt::parse_json_text(text, "fuzz.json");
-    if (!j.is_object() || j.value("format", nlohmann::json()) != springopt::kResultsFormat) return 0;
+    if (!j.is_object()) return 0;
+    const nlohmann::json format = j.value("format", nlohmann::json());
+    if (format != springopt::kResultsFormat && format != springopt::kResultsFormatV1) return 0;
     springopt::validate_results(j, "fuzz.json");
+    springopt::check_compact_rows(j, "fuzz.json");  // as load_results does
     springopt::results_summary(j);
     for (const auto& d : j.at("designs")) springopt::evaluation_from_json(d);
   } catch (const springopt::InputError&) {
