@@ -20,7 +20,7 @@ struct PyResults {
   SearchSpec spec;
   SearchOutcome out;
   std::optional<ReferenceReport> ref;
-  RunOptions ro;  // as run, without the cancel hook (results_json records threads)
+  RunOptions ro;  // as run, without the cancel hook (results_json records the shard)
   mutable std::optional<nlohmann::json> doc;
 
   const nlohmann::json& json() const {
