@@ -154,14 +154,14 @@ std::string role_of(const json& j, std::size_t id) {
 
 }  // namespace
 
-void require_full_detail(const json& merged, const std::vector<json>& parts, const std::vector<std::string>& files,
-                         const std::vector<PartRow>& source) {
+void require_full_detail(const json& merged, const std::vector<std::vector<json>>& compact,
+                         const std::vector<std::string>& files, const std::vector<PartRow>& source) {
   const json& designs = merged.at("designs");
   for (std::size_t i = 0; i < source.size() && i < designs.size(); ++i) {
-    const json& row = parts[source[i].part].at("designs").at(source[i].id);
-    if (is_compact(designs[i]) || !is_compact(row)) continue;
+    const json& design = compact[source[i].part].at(source[i].id);
+    if (is_compact(designs[i]) || design.is_null()) continue;
     throw InputError(input_error_message(
-        files[source[i].part], "/designs/" + std::to_string(source[i].id), row.at("design"),
+        files[source[i].part], "/designs/" + std::to_string(source[i].id), design,
         "a compact row, but the merged result needs this design in full detail (design " + std::to_string(i) + ", " +
             role_of(merged, i) +
             "): its shard did not keep it, because under the error-estimate tie rule a design outside a shard's "

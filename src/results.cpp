@@ -364,7 +364,28 @@ nlohmann::json load_results(const std::string& file) {
   return j;
 }
 
-nlohmann::json merge_results(const std::vector<nlohmann::json>& parts, const std::vector<std::string>& files) {
+namespace {
+
+// What merge takes from a part's rows: the evaluations of its members (stage 0, in order)
+// with their ids, and the design of each compact row (null for a full row), by id.
+struct PartRows {
+  std::vector<Evaluation> members;
+  std::vector<std::size_t> ids;
+  std::vector<nlohmann::json> compact_design;
+};
+
+PartRows part_rows(const nlohmann::json& part) {
+  PartRows r;
+  for (std::size_t id : part.at("stages").at(0).at("members").get<std::vector<std::size_t>>())
+    r.members.push_back(evaluation_from_json(part.at("designs").at(id))), r.ids.push_back(id);
+  for (const nlohmann::json& row : part.at("designs"))
+    r.compact_design.push_back(is_compact(row) ? row.at("design") : nlohmann::json());
+  return r;
+}
+
+// merge_results over the parts without their "designs" (`parts`) and their rows (`rows`).
+nlohmann::json merge_parts(const std::vector<nlohmann::json>& parts, std::vector<PartRows> rows,
+                           const std::vector<std::string>& files) {
   if (parts.empty()) throw InputError("merge: no partial results given");
   const nlohmann::json& first = parts.front();
   const int count = first.at("search").at("shard").at("count");
@@ -390,22 +411,16 @@ nlohmann::json merge_results(const std::vector<nlohmann::json>& parts, const std
   SearchSpec spec;
   const Problem p = merge_problem(parts, files, &spec);
   // Shard k holds designs k, k + N, k + 2N, … of the space, in order: interleave them back.
-  std::vector<std::vector<Evaluation>> per(static_cast<std::size_t>(count));
-  std::vector<std::vector<std::size_t>> local(static_cast<std::size_t>(count));  // the part's own ids
   std::size_t total = 0;
-  for (int k = 0; k < count; ++k) {
-    const nlohmann::json& part = parts[slot[k]];
-    for (std::size_t id : part.at("stages").at(0).at("members").get<std::vector<std::size_t>>())
-      per[k].push_back(evaluation_from_json(part.at("designs").at(id))), local[k].push_back(id);
-    total += per[k].size();
-  }
+  for (const PartRows& r : rows) total += r.members.size();
   SearchOutcome out;
   std::vector<PartRow> source;  // where each merged design comes from
   for (std::size_t i = 0; i < total; ++i) {
     const std::size_t k = i % count, at = i / count;
-    if (at >= per[k].size()) throw InputError(files[slot[k]] + ": holds fewer designs than its shard of the space");
-    out.evaluations.push_back(std::move(per[k][at]));
-    source.push_back({static_cast<std::size_t>(slot[k]), local[k][at]});
+    PartRows& r = rows[static_cast<std::size_t>(slot[k])];
+    if (at >= r.members.size()) throw InputError(files[slot[k]] + ": holds fewer designs than its shard of the space");
+    out.evaluations.push_back(std::move(r.members[at]));
+    source.push_back({static_cast<std::size_t>(slot[k]), r.ids[at]});
   }
   std::vector<std::size_t> all(total);
   for (std::size_t i = 0; i < total; ++i) all[i] = i;
@@ -415,7 +430,9 @@ nlohmann::json merge_results(const std::vector<nlohmann::json>& parts, const std
   RunOptions detail;  // full detail for every design when the parts were written so
   detail.full_detail = part_detail(parts, files) == "full";
   nlohmann::json j = results_json(p, spec, out, ref, detail);
-  require_full_detail(j, parts, files, source);  // a design needed in full that a part kept compact
+  std::vector<std::vector<nlohmann::json>> compact(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) compact[i] = std::move(rows[i].compact_design);
+  require_full_detail(j, compact, files, source);  // a design needed in full that a part kept compact
   // Every path as the parts recorded it (merge_problem resolved them to absolute paths and
   // checked that every part records the same inputs): the bytes of the one-process run.
   j["problem"]["file"] = first.at("problem").at("file");
@@ -423,6 +440,26 @@ nlohmann::json merge_results(const std::vector<nlohmann::json>& parts, const std
   j["inputs"] = first.at("inputs");
   j["search"]["source"] = first.at("search").at("source");
   return j;
+}
+
+}  // namespace
+
+nlohmann::json merge_results(const std::vector<nlohmann::json>& parts, const std::vector<std::string>& files) {
+  std::vector<PartRows> rows;
+  for (const nlohmann::json& part : parts) rows.push_back(part_rows(part));
+  return merge_parts(parts, std::move(rows), files);
+}
+
+nlohmann::json merge_result_files(const std::vector<std::string>& files) {
+  std::vector<nlohmann::json> heads;
+  std::vector<PartRows> rows;
+  for (const std::string& f : files) {  // one part's tree at a time
+    nlohmann::json part = load_results(f);
+    rows.push_back(part_rows(part));
+    part.erase("designs");
+    heads.push_back(std::move(part));
+  }
+  return merge_parts(heads, std::move(rows), files);
 }
 
 }  // namespace springopt

@@ -56,7 +56,8 @@ struct PartRow {
 /// compact row in its part (its detail was not kept there, and the merge must not invent
 /// it): "FILE: /designs/ID: value {design}: RULE" with what the design is in the merged
 /// result and how to run the shards instead (docs/PERFORMANCE.md, "Compact rows and merge").
-void require_full_detail(const nlohmann::json& merged, const std::vector<nlohmann::json>& parts,
+/// `compact[part][id]`: the design of the part's row `id` when that row is compact, else null.
+void require_full_detail(const nlohmann::json& merged, const std::vector<std::vector<nlohmann::json>>& compact,
                          const std::vector<std::string>& files, const std::vector<PartRow>& source);
 
 }  // namespace springopt

@@ -71,5 +71,8 @@ Problem merge_problem(const std::vector<nlohmann::json>& parts, const std::vecto
 /// exactly once (InputError naming the file otherwise). Timings are those of the parts.
 nlohmann::json merge_results(const std::vector<nlohmann::json>& parts,
                              const std::vector<std::string>& files);
+/// merge_results of the part files (load_results of each), holding one part's JSON tree at
+/// a time: what `springopt merge` runs.
+nlohmann::json merge_result_files(const std::vector<std::string>& files);
 
 }  // namespace springopt

@@ -252,10 +252,7 @@ int run_merge(int argc, char** argv) {
   if (a.positional.empty()) throw InputError("merge needs the partial result files (see springopt merge --help)");
   if (!a.value("out")) throw InputError("merge needs --out RESULTS.json");
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<nlohmann::json> parts;
-  for (const std::string& f : a.positional) parts.push_back(load_results(f));
-  const nlohmann::json j = merge_results(parts, a.positional);
-  parts.clear();
+  const nlohmann::json j = merge_result_files(a.positional);
   const std::string text = j.dump(1) + "\n";
   emit(a, text);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
