@@ -101,6 +101,15 @@ class Checker {
       fail(path, v, "refers to design " + std::to_string(i) + ", a compact row: a design the results refer to by id "
                     "is kept in full detail");
   }
+  // How the workspace refinement ended (workspace.hpp): tolerances, sections, panels by limit.
+  void refinement(const json& r, const std::string& at) const {
+    number(r, at, "A_w_tol", false, 0.0);
+    number(r, at, "y_root_tol", false, 0.0);
+    integer(r, at, "sections", 0, 1LL << 53);
+    const json& pn = array(r, at, "panels");
+    if (pn.size() != 4) fail(at + "/panels", pn, "must hold 4 counts (at tolerance, at floor, at depth, at budget)");
+    for (std::size_t i = 0; i < 4; ++i) integer(pn[i], at + "/panels/" + std::to_string(i), 0, 1LL << 53);
+  }
   void pose(const json& o, const std::string& path, const char* key) const {
     const json& p = object(o, path, key);
     number(p, path + "/" + key, "y", true);
@@ -133,6 +142,7 @@ class Checker {
     if (!compact || e.contains("poses_evaluated")) integer(e, at, "poses_evaluated", 0, 1LL << 53);
     if (!compact || e.contains("feasible_samples")) integer(e, at, "feasible_samples", 0, 1LL << 53);
     if (compact) object(e, at, "figures");  // what its decisions are made of (checks: as for a full row)
+    if (e.contains("refinement")) refinement(object(e, at, "refinement"), at + "/refinement");  // since issue 13
     const json& x = object(e, at, "extremes");
     for (const char* k : {"y_feasible_min", "max_compression_force", "max_tension"}) number(x, at + "/extremes", k, true);
     if (e.contains("loads")) loads(e.at("loads"), at + "/loads");
