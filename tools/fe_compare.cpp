@@ -110,7 +110,7 @@ void interpolation_check(const Spring& s, int heights) {
           worst = std::max(worst, std::abs(interp(a, b) - direct(a, b)) / std::sqrt(direct(a, a) * direct(b, b)));
     }
   }
-  std::printf("interpolation of the FE D in y from %d heights, n = %d: largest deviation %.1e (relative)\n", heights,
+  std::printf("interpolation of the FE D in y from %d heights, n = %g: largest deviation %.1e (relative)\n", heights,
               s.n, worst);
 }
 
