@@ -11,7 +11,10 @@
 // The table's format is described in tests/hostile/README.md. Environment:
 //   SPRINGOPT_HOSTILE_CLI=PATH      run another springopt binary (e.g. an older build);
 //   SPRINGOPT_HOSTILE_SUMMARY=FILE  write one line per case (id, outcome) and do not fail,
-//                                   for before/after counts (tools/hostile-sweep.sh).
+//                                   for before/after counts (tools/hostile-sweep.sh);
+//   SPRINGOPT_HOSTILE_SHARD=K/N     run only the cases K, K + N, K + 2N, ... of the table
+//                                   (0 <= K < N), so that N processes share it
+//                                   (tools/sanitize.sh --ci runs two).
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -294,10 +297,20 @@ TEST(Hostile, EveryCaseOfTheTableEndsAsItSays) {
   if (summary && *summary) sum.open(summary);
   // SPRINGOPT_HOSTILE_ONLY=TEXT runs only the cases whose id contains TEXT (for iterating).
   const char* only = std::getenv("SPRINGOPT_HOSTILE_ONLY");
+  std::size_t shard = 0, shards = 1;
+  if (const char* sh = std::getenv("SPRINGOPT_HOSTILE_SHARD"); sh && *sh) {
+    unsigned k = 0, n = 0;
+    char tail = 0;
+    ASSERT_TRUE(std::sscanf(sh, "%u/%u%c", &k, &n, &tail) == 2 && n >= 1 && k < n && n <= 64)
+        << "SPRINGOPT_HOSTILE_SHARD=\"" << sh << "\": must be K/N with 0 <= K < N <= 64";
+    shard = k, shards = n;
+  }
   std::map<std::string, int> seen;
-  for (const Case& c : cases) {
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Case& c = cases[i];
     EXPECT_EQ(seen[c.id]++, 0) << kTable << ":" << c.line << ": duplicate id " << c.id;
     if (only && *only && c.id.find(only) == std::string::npos) continue;
+    if (i % shards != shard) continue;
     const std::string problem = sweep.run(c);
     if (sum.is_open()) {
       sum << c.id << '\t' << c.expect << '\t' << (problem.empty() ? "ok" : problem) << '\n';

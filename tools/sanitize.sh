@@ -37,7 +37,25 @@ if [ "$subset" = 2 ]; then
   cmake -S . -B "$B" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g0" \
     -DSPRINGOPT_HOT_FLAGS=-O2 -DSPRINGOPT_SANITIZE=ON -DSPRINGOPT_BUILD_TESTS=ON -DSPRINGOPT_PYTHON=OFF >/dev/null
   cmake --build "$B" -j"$jobs" --target "${targets[@]}"
-  cd "$B" && ctest --output-on-failure -j"$jobs" -R "$pattern"
+  cd "$B"
+  # The hostile table is one test that runs ~280 processes one after another: two shards of
+  # it run side by side (SPRINGOPT_HOSTILE_SHARD), beside the other tests.
+  status=0
+  for k in 0 1; do
+    SPRINGOPT_HOSTILE_SHARD=$k/2 ./test_hostile --gtest_brief=1 >"hostile-$k.log" 2>&1 &
+  done
+  ctest --output-on-failure -j1 -R "$pattern" -E '^Hostile\.' || status=1
+  for k in 0 1; do
+    if wait -n; then :; else status=1; fi
+  done
+  for k in 0 1; do
+    if grep -q '^\[  PASSED  \] 1 test' "hostile-$k.log"; then
+      echo "Hostile.EveryCaseOfTheTableEndsAsItSays, shard $k/2: passed"
+    else
+      echo "Hostile.EveryCaseOfTheTableEndsAsItSays, shard $k/2: FAILED"; cat "hostile-$k.log"; status=1
+    fi
+  done
+  exit $status
 elif [ "$subset" = 1 ]; then
   B=build-asan-subset
   # The programs of the subset, and the test-name pattern of their tests.
