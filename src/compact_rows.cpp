@@ -108,6 +108,7 @@ void check_compact_rows(const json& results, const std::string& file) {
     if (!is_compact(designs[i])) continue;
     const Evaluation e = evaluation_from_json(designs[i]);
     for (const char* k : {"figures", "figure_errors"}) {
+      if (!designs[i].contains(k)) continue;  // validate_results requires both of a compact row
       const json& f = designs[i].at(k);
       for (auto it = f.begin(); it != f.end(); ++it) {
         if (!find_figure(it.key())) continue;  // a figure of a newer springopt: not checked here

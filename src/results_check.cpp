@@ -141,7 +141,10 @@ class Checker {
     if (!compact || e.contains("min_fJ_pose")) pose(e, at, "min_fJ_pose");
     if (!compact || e.contains("poses_evaluated")) integer(e, at, "poses_evaluated", 0, 1LL << 53);
     if (!compact || e.contains("feasible_samples")) integer(e, at, "feasible_samples", 0, 1LL << 53);
-    if (compact) object(e, at, "figures");  // what its decisions are made of (checks: as for a full row)
+    if (compact) {  // what its decisions are made of (checks: as for a full row)
+      object(e, at, "figures");
+      object(e, at, "figure_errors");
+    }
     if (e.contains("refinement")) refinement(object(e, at, "refinement"), at + "/refinement");  // since issue 13
     const json& x = object(e, at, "extremes");
     for (const char* k : {"y_feasible_min", "max_compression_force", "max_tension"}) number(x, at + "/extremes", k, true);

@@ -138,6 +138,8 @@ TEST(CompactRows, ValidationAcceptsCompactRowsAndRefusesMalformedOnes) {
     std::string message;  // after "FILE: "
   };
   const double aw = j.at("designs")[c].at("A_w").get<double>();
+  const std::string full = "/designs/" + std::to_string(j.at("selected").at("id").get<std::size_t>());
+  ASSERT_TRUE(j.at(json::json_pointer(full)).contains("refinement"));
   const std::vector<Case> cases = {
       {"no-figures", at + "/figures", json(), at + "/figures: value (missing): required field is missing"},
       {"not-true", at + "/compact", false, at + "/compact: value false: must be true (a compact row) or absent (a full row)"},
@@ -151,6 +153,12 @@ TEST(CompactRows, ValidationAcceptsCompactRowsAndRefusesMalformedOnes) {
        "/pareto_front/0: value " + std::to_string(c) + ": refers to design " + std::to_string(c) +
            ", a compact row: a design the results refer to by id is kept in full detail"},
       {"detail", "/search/detail", "some", "/search/detail: value \"some\": must be \"compact\" or \"full\""},
+      // Found by fuzz_results (tests/fuzz/regressions/results/): keys a reader used unchecked.
+      {"no-figure-errors", at + "/figure_errors", json(), at + "/figure_errors: value (missing): required field is missing"},
+      {"refinement-no-sections", full + "/refinement/sections", json(),
+       full + "/refinement/sections: value (missing): required field is missing"},
+      {"refinement-panels", full + "/refinement/panels", json::array({1, 2, 3}),
+       full + "/refinement/panels: value [1,2,3]: must hold 4 counts (at tolerance, at floor, at depth, at budget)"},
   };
   for (const Case& k : cases) {
     json bad = j;
