@@ -89,6 +89,9 @@ endif()
 set_target_properties(springopt_lib PROPERTIES OUTPUT_NAME springopt)
 target_include_directories(springopt_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_definitions(springopt_lib PUBLIC SPRINGOPT_VERSION="${PROJECT_VERSION}")
+# The headers need C++17 (std::optional, ...): consumers of the installed target get it too
+# (clang 14 defaults to C++14, gcc 12 to C++17).
+target_compile_features(springopt_lib PUBLIC cxx_std_17)
 target_link_libraries(springopt_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE GSL::gsl Threads::Threads NLopt::nlopt Pagmo::pagmo fmt::fmt)

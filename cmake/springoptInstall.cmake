@@ -103,7 +103,9 @@ string(REGEX REPLACE "/$" "" SPRINGOPT_PC_TO_PREFIX "${SPRINGOPT_PC_TO_PREFIX}")
 configure_file(${CMAKE_CURRENT_LIST_DIR}/springopt.pc.in ${CMAKE_CURRENT_BINARY_DIR}/springopt.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/springopt.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
-if(SPRINGOPT_BUILD_TESTS)
+# Not in a sanitized build: its library needs the sanitizer runtime, which a consumer does
+# not link (the install itself is the same).
+if(SPRINGOPT_BUILD_TESTS AND NOT SPRINGOPT_SANITIZE)
   # A ~20-line consumer project configured, built and run against a tree installed into
   # build/consumer-test/prefix (tests/consumer/run.cmake).
   add_test(NAME Install.ConsumerBuildsAgainstTheInstalledTree

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (SPRINGOPT_SANITIZE;
 # every UB report is fatal). docs/TESTING.md, "Sanitizers".
-#   tools/sanitize.sh           the whole suite, built in build-asan/
+#   tools/sanitize.sh           the whole suite, built in build-asan/, without the Python module
+#                               (a sanitized extension needs a sanitized interpreter) and the
+#                               install consumer test (a consumer does not link the sanitizer runtime)
 #   tools/sanitize.sh --subset  a larger subset (about 8 min on 2 free cores): the hostile-input
 #                               table, the loaders (problem, stock list, catalogues, strict
 #                               JSON, bounds), the NaN sweep, the atomic output files and the
@@ -21,7 +23,7 @@ for arg in "$@"; do
   case "$arg" in
     --subset) subset=1 ;;
     --ci) subset=2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "tools/sanitize.sh: unknown option '$arg' (options: --subset, --ci, --help)" >&2; exit 2 ;;
   esac
 done
@@ -72,7 +74,7 @@ else
   B=build-asan
   # -O1 -g1: line tables for the reports' stack traces, at less compile time than -O2 -g.
   cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-    -DSPRINGOPT_SANITIZE=ON -DSPRINGOPT_BUILD_TESTS=ON >/dev/null
+    -DSPRINGOPT_SANITIZE=ON -DSPRINGOPT_BUILD_TESTS=ON -DSPRINGOPT_PYTHON=OFF >/dev/null
   cmake --build "$B" -j"$jobs"
   cd "$B" && ctest --output-on-failure -j"$jobs"
 fi
