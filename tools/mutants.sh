@@ -40,9 +40,16 @@ done
 mkdir -p "$work"
 tree="$work/tree"
 libdir="$build/CMakeFiles/springopt_lib.dir"
-# The report's own library (src/report/, target springopt_report), linked in as well.
-extra_libdirs=()
-[ -d "$build/CMakeFiles/springopt_report.dir/src" ] && extra_libdirs+=("$build/CMakeFiles/springopt_report.dir/src")
+# The objects of the library and of the report's own library (src/report/, target
+# springopt_report), as CMake's archive commands list them: not every .o under the build
+# folder, which may hold objects of sources that no longer exist.
+lib_objects() {
+  local t
+  for t in springopt_lib springopt_report; do
+    [ -f "$build/CMakeFiles/$t.dir/link.txt" ] || continue
+    tr ' ' '\n' <"$build/CMakeFiles/$t.dir/link.txt" | grep '\.o$' | sed "s#^#$build/#"
+  done
+}
 [ -f "$build/libspringopt.a" ] && [ -d "$libdir" ] ||
   { echo "tools/mutants.sh: no Release build in $build (cmake -S . -B build && cmake --build build)" >&2; exit 2; }
 # Up to date: no library source newer than the library, no test source newer than its
@@ -96,7 +103,7 @@ link() {
   local mutated="$1" objs=() o
   while IFS= read -r o; do
     if [ -n "$mutated" ] && [ "$(basename "$o")" = "$(basename "$mutated")" ]; then objs+=("$mutated"); else objs+=("$o"); fi
-  done < <(find "$libdir/src" "${extra_libdirs[@]}" -name '*.o' | sort)  # src/ and src/report/
+  done < <(lib_objects)
   nice "$cxx" $flags "${test_objects[@]}" "${objs[@]}" -o "$work/tests" $libs -lpthread >"$work/link.log" 2>&1
 }
 # Runs the program with a gtest filter; prints the failing tests. Returns 1 if any fails.
