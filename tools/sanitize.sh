@@ -18,11 +18,11 @@
 # too). Exit status: ctest's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-subset=0
+mode=all
 for arg in "$@"; do
   case "$arg" in
-    --subset) subset=1 ;;
-    --ci) subset=2 ;;
+    --subset) mode=subset ;;
+    --ci) mode=ci ;;
     -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "tools/sanitize.sh: unknown option '$arg' (options: --subset, --ci, --help)" >&2; exit 2 ;;
   esac
@@ -31,7 +31,7 @@ done
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 jobs="$(nproc)"
-if [ "$subset" = 2 ]; then
+if [ "$mode" = ci ]; then
   B=build-asan-ci
   targets=(springopt test_hostile test_nan_sweep test_output_file fuzz_regress_problem fuzz_regress_stock
            fuzz_regress_design fuzz_regress_results)
@@ -42,23 +42,21 @@ if [ "$subset" = 2 ]; then
   cd "$B"
   # The hostile table is one test that runs ~280 processes one after another: two shards of
   # it run side by side (SPRINGOPT_HOSTILE_SHARD), beside the other tests.
-  status=0
+  status=0 pids=()
   for k in 0 1; do
     SPRINGOPT_HOSTILE_SHARD=$k/2 ./test_hostile --gtest_brief=1 >"hostile-$k.log" 2>&1 &
+    pids+=($!)
   done
   ctest --output-on-failure -j1 -R "$pattern" -E '^Hostile\.' || status=1
   for k in 0 1; do
-    if wait -n; then :; else status=1; fi
-  done
-  for k in 0 1; do
-    if grep -q '^\[  PASSED  \] 1 test' "hostile-$k.log"; then
+    if wait "${pids[$k]}"; then
       echo "Hostile.EveryCaseOfTheTableEndsAsItSays, shard $k/2: passed"
     else
       echo "Hostile.EveryCaseOfTheTableEndsAsItSays, shard $k/2: FAILED"; cat "hostile-$k.log"; status=1
     fi
   done
   exit $status
-elif [ "$subset" = 1 ]; then
+elif [ "$mode" = subset ]; then
   B=build-asan-subset
   # The programs of the subset, and the test-name pattern of their tests.
   targets=(springopt test_hostile test_hostile_input test_nan_sweep test_output_file test_stock_list
