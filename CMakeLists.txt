@@ -68,6 +68,7 @@ add_library(springopt_lib
   src/nsga2_search.cpp
   src/selection.cpp
   src/search.cpp
+  src/screen.cpp
   src/results.cpp
   src/results_check.cpp
   src/run_record.cpp
@@ -143,7 +144,7 @@ if(SPRINGOPT_BUILD_TESTS)
   # machine: the two 1764-design searches, the staged study at the default model (each
   # Study test runs its fixture), the report tests that draw with gnuplot, the
   # fast-path product, the GNU parallel shards and the oracle-path workspaces.
-  set(SPRINGOPT_SLOW_TESTS "FullProduct.*:ManufacturableProduct.*:Study.*:OracleWorkspace.*"
+  set(SPRINGOPT_SLOW_TESTS "FullProduct.*:ManufacturableProduct.*:Study.*:OracleWorkspace.*:ScreenProduct.*"
       ":Report.ChecksOfTheDesignsGetAChartAndATableAndTheirAbsenceIsSaid"
       ":Report.ReplacesAnEarlierReportButNotAnyOtherFolder"
       ":Report.AMissingCatalogueIsReportedAndProblemRepairsIt"

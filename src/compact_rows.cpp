@@ -72,6 +72,7 @@ json compact_row(const SearchSpec& s, const Evaluation& e) {
     r[k] = std::move(kept);
   }
   r["compact"] = true;
+  if (e.workspace.coarse) r["screened"] = true;  // its coarse evaluation (screen.hpp)
   return r;
 }
 

@@ -48,7 +48,8 @@ Evaluation evaluate_design(const Problem& p, const Design& d, const std::string&
   if (p.tolerances)
     e.tolerance = tolerance_intervals(p.joint, p.limits, p.model.spring, p.model.workspace, e.spring, e.workspace, *p.tolerances);
   const int nt = p.model.workspace.ntheta + p.model.workspace.ntheta % 2;
-  e.stats = workspace_stats(p.joint, e.spring, p.limits, p.model.spring, p.model.workspace.ny, std::max(nt, 2));
+  if (!p.model.workspace.coarse)  // the coarse pass of screening leaves the stats out (screen.hpp)
+    e.stats = workspace_stats(p.joint, e.spring, p.limits, p.model.spring, p.model.workspace.ny, std::max(nt, 2));
   e.mass = spring_mass(p, e.spring, d.material, d.vendor ? d.vendor->n_total : std::nullopt);
   e.vendor_checks = vendor_checks(d, e.spring, p.checks);
   e.timing_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -141,6 +141,8 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
   j["selection_rule"] = to_json(s.selection);
 
   if (s.method == Method::nsga2) j["search"]["nsga2"] = nsga2_json(s, out);  // nsga2_search.hpp
+  if (out.screened)  // screen, then refine (screen.hpp): only written for a screened run
+    j["search"]["screen"] = {{"coarse_divisor", kCoarseDivisor}, {"designs_screened_out", out.screened_out}};
   // How many designs pass each maker's check (the paper's study does not constrain them).
   nlohmann::json summary = nlohmann::json::object();
   for (const Evaluation& e : out.evaluations)
@@ -292,8 +294,12 @@ Evaluation evaluation_from_json(const nlohmann::json& j) {
   // A compact row (compact_rows.hpp) has no pose, cost or samples: NaN and 0 as for no workspace.
   if (j.contains("poses_evaluated")) w.poses_evaluated = j.at("poses_evaluated");
   if (j.contains("feasible_samples")) w.feasible_samples = j.at("feasible_samples");
+  // A screened design kept its coarse evaluation (screen.hpp): "screened" in a compact row,
+  // the limit "coarse" in a full one.
+  w.coarse = j.value("screened", false);
   if (j.contains("refinement")) {  // written since issue 13 (optional in older files)
     const auto& rf = j.at("refinement");
+    w.coarse = w.coarse || rf.at("limit") == "coarse";
     w.A_w_tol = rf.at("A_w_tol");
     w.y_root_tol = rf.at("y_root_tol");
     w.sections_evaluated = rf.at("sections");
@@ -389,6 +395,12 @@ nlohmann::json merge_parts(const std::vector<nlohmann::json>& parts, std::vector
   if (parts.empty()) throw InputError("merge: no partial results given");
   const nlohmann::json& first = parts.front();
   const int count = first.at("search").at("shard").at("count");
+  SearchOutcome screened;  // the parts' screening, summed (results_json writes it)
+  for (const nlohmann::json& part : parts)
+    if (part.at("search").contains("screen")) {
+      screened.screened = true;
+      screened.screened_out += part.at("search").at("screen").at("designs_screened_out").get<std::size_t>();
+    }
   std::vector<int> slot(static_cast<std::size_t>(count), -1);
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const nlohmann::json& sh = parts[i].at("search").at("shard");
@@ -413,7 +425,7 @@ nlohmann::json merge_parts(const std::vector<nlohmann::json>& parts, std::vector
   // Shard k holds designs k, k + N, k + 2N, … of the space, in order: interleave them back.
   std::size_t total = 0;
   for (const PartRows& r : rows) total += r.members.size();
-  SearchOutcome out;
+  SearchOutcome out = std::move(screened);
   std::vector<PartRow> source;  // where each merged design comes from
   for (std::size_t i = 0; i < total; ++i) {
     const std::size_t k = i % count, at = i / count;

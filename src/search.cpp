@@ -1,4 +1,5 @@
 #include "springopt/search.hpp"
+#include "springopt/screen.hpp"
 #include "springopt/valid.hpp"
 
 #include <nlopt.hpp>
@@ -184,6 +185,30 @@ std::vector<std::size_t> add_designs(const Problem& p, const std::vector<Design>
     (*seen)[design_key(e.design)] = out->evaluations.size();
     out->evaluations.push_back(std::move(e));
   }
+  std::vector<std::size_t> idx;
+  for (const Design& d : designs) idx.push_back(seen->at(design_key(d)));
+  return idx;
+}
+
+// add_designs for an enumeration with screening (screen.hpp); the reference design, if
+// enumerated, is always refined.
+std::vector<std::size_t> add_screened(const Problem& p, const SearchSpec& s, const std::vector<Design>& designs,
+                                      int threads, const RunOptions& o, SearchOutcome* out,
+                                      std::map<std::string, std::size_t>* seen) {
+  std::vector<Design> fresh;
+  std::vector<bool> keep;
+  for (const Design& d : designs) {
+    const std::string key = design_key(d);
+    if (seen->count(key)) continue;
+    (*seen)[key] = out->evaluations.size() + fresh.size();
+    fresh.push_back(d);
+    keep.push_back(s.reference && design_key(*s.reference) == key);
+  }
+  ScreenReport report;
+  std::vector<Evaluation> evs = evaluate_screened(p, s, fresh, keep, threads, o.progress, o.cancel, &report);
+  for (Evaluation& e : evs) out->evaluations.push_back(std::move(e));
+  out->screened = true;
+  out->screened_out += report.designs - report.refined;
   std::vector<std::size_t> idx;
   for (const Design& d : designs) idx.push_back(seen->at(design_key(d)));
   return idx;
@@ -772,6 +797,8 @@ SearchOutcome run_search(const Problem& p, const SearchSpec& s, const RunOptions
   require_valid(p.limits, "run_search", "limits");
   require_valid(p.model.spring, "run_search", "spring options");
   require_valid(p.model.workspace, "run_search", "workspace options");
+  if (o.screen && s.method != Method::enumerate)
+    throw std::invalid_argument("run_search: run options: screen: applies to the enumerate method only");
   if (s.method == Method::nsga2) require_valid(s.nsga2, "run_search", "NSGA-II settings");
   if (s.method == Method::nlopt) require_valid(s.nlopt, "run_search", "NLopt settings");
   const auto t0 = std::chrono::steady_clock::now();
@@ -789,7 +816,8 @@ SearchOutcome run_search(const Problem& p, const SearchSpec& s, const RunOptions
   };
   if (s.method == Method::enumerate) {
     const std::vector<Design> all = shard(s.kind == SpaceKind::stock ? designs_of(s.stock) : expand(s.series));
-    candidates = add_designs(p, all, threads, o.progress, &out, &seen, o.cancel);
+    candidates = o.screen ? add_screened(p, s, all, threads, o, &out, &seen)
+                          : add_designs(p, all, threads, o.progress, &out, &seen, o.cancel);
     out.stages.push_back({"all", candidates, {}});
   } else if (s.method == Method::staged) {
     std::optional<Design> prev;

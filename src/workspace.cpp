@@ -23,6 +23,7 @@ const char* to_string(Reason r) {
 }
 
 const char* WorkspaceResult::refinement_limit() const {
+  if (coarse) return "coarse";
   if (panels_at_budget > 0) return "budget";
   if (panels_at_depth > 0) return "depth";
   if (panels_at_floor > 0) return "floor";
@@ -94,8 +95,9 @@ std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vecto
   std::vector<Interval> out;
   size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
-    const double lo = std::max(a[i].lo, b[j].lo), hi = std::min(a[i].hi, b[j].hi);
-    if (hi > lo) out.push_back({lo, hi});
+    const Interval& lo = b[j].lo > a[i].lo ? b[j] : a[i];  // the later end bounds the intersection
+    const Interval& hi = b[j].hi < a[i].hi ? b[j] : a[i];
+    if (hi.hi > lo.lo) out.push_back({lo.lo, hi.hi, lo.lo_by, hi.hi_by});
     (a[i].hi < b[j].hi ? i : j)++;
   }
   return out;
@@ -217,12 +219,14 @@ class SectionScanner {
     std::vector<Interval> out;
     bool inside = g[0][c] >= 0.0;
     double start = ys[0];
+    int start_by = -1;  // the domain edge
     for (double r : roots) {
-      if (inside) out.push_back({start, r});
+      if (inside) out.push_back({start, r, start_by, c});
       inside = !inside;
       start = r;
+      start_by = c;
     }
-    if (inside) out.push_back({start, ys[n - 1]});
+    if (inside) out.push_back({start, ys[n - 1], start_by, -1});
     return out;
   }
 
@@ -346,6 +350,17 @@ class SectionScanner {
   double tol_ = 0.0;
 };
 
+// The structure of a section: how many feasible intervals, and which constraint (or the
+// domain edge) bounds each end. Where it changes along θ an island opens or closes, or the
+// active constraint of an end changes: the section length has a kink, a jump or an infinite
+// slope there, and Simpson's error model does not hold (docs/PERFORMANCE.md, issue 13).
+bool same_structure(const Section& a, const Section& b) {
+  if (a.intervals.size() != b.intervals.size()) return false;
+  for (std::size_t i = 0; i < a.intervals.size(); ++i)
+    if (a.intervals[i].lo_by != b.intervals[i].lo_by || a.intervals[i].hi_by != b.intervals[i].hi_by) return false;
+  return true;
+}
+
 // Adaptive Simpson over θ for both section integrands. The error of a panel is taken as
 // |S_2 − S_1| itself, not a Richardson fraction of it: sections have kinks where the
 // active constraint changes and square-root behaviour where an island opens, so the
@@ -371,11 +386,11 @@ class ThetaIntegrator {
     const Section fl = scan_.section(0.5 * (a + m));
     const Section fr = scan_.section(0.5 * (m + b));
     const double h = b - a;
-    // One structure (number of feasible intervals) in all five sections: Simpson and
-    // |S2 − S1|; else the trapezoid and its monotone bound (detail::panel_estimate).
-    const std::size_t k = fa.intervals.size();
-    const bool smooth = fl.intervals.size() == k && fm.intervals.size() == k && fr.intervals.size() == k &&
-                        fb.intervals.size() == k;
+    // One structure in all five sections (the same intervals, each end bounded by the same
+    // constraint): Simpson and |S2 − S1|; else the trapezoid and its monotone bound
+    // (detail::panel_estimate).
+    const bool smooth = same_structure(fa, fl) && same_structure(fa, fm) && same_structure(fa, fr) &&
+                        same_structure(fa, fb);
     const auto w = detail::panel_estimate(h, {fa.len, fl.len, fm.len, fr.len, fb.len}, smooth);
     const auto xy = detail::panel_estimate(h, {fa.xy, fl.xy, fm.xy, fr.xy, fb.xy}, smooth);
     const double two_w = w.value, err_w = w.error, two_xy = xy.value, err_xy = xy.error;
@@ -444,6 +459,58 @@ void refine_min_fJ(const Joint& j, const Spring& s, const Limits& lim, const Spr
   res->min_fJ_pose = best;
 }
 
+// The inputs of the round-off floor of the tolerance and of the root tolerance
+// (detail/refinement_limits.hpp), from estimates of A_w and A_xy; a floor of 1e-9 of the
+// domain keeps an empty workspace from demanding infinite refinement.
+detail::RefinementScale refinement_scale(const Joint& j, const Limits& lim, double rel_tol, double est_w,
+                                         double est_xy, std::size_t most_intervals) {
+  detail::RefinementScale sc;
+  sc.theta_span = lim.theta_max - lim.theta_min;
+  sc.y_range = lim.y_max - lim.y_min;
+  sc.y_abs_max = std::max(std::abs(lim.y_min), std::abs(lim.y_max));
+  sc.max_intervals = static_cast<int>(std::min<std::size_t>(most_intervals, 1 << 20));
+  const double c_min = std::cos(std::max(std::abs(lim.theta_min), std::abs(lim.theta_max)));
+  sc.xy_weight = std::max(std::abs(lim.y_min - j.geometry.d), std::abs(lim.y_max - j.geometry.d)) / (c_min * c_min);
+  const double floor = 1e-9 * sc.theta_span * sc.y_range;
+  sc.tol_w = rel_tol * std::max(est_w, floor);
+  sc.tol_xy = rel_tol * std::max(est_xy, floor);
+  return sc;
+}
+
+// The coarse pass (WorkspaceOptions::coarse): the sections of ntheta/kCoarseDivisor initial
+// panels, their θ computed as analyse_workspace computes its own (i·h and (i + ½)·h with h a
+// power-of-2 multiple of its step, so bit for bit the same), the trapezoid over them and
+// the monotone bound Σ g·|Δf|/2 as the error.
+WorkspaceResult coarse_pass(const Joint& j, const Limits& lim, const WorkspaceOptions& wopt, SectionScanner& scan,
+                            WorkspaceResult& res) {
+  res.coarse = true;
+  const double span = lim.theta_max - lim.theta_min;
+  const int np = wopt.ntheta / kCoarseDivisor;
+  const double h = span / np;
+  std::vector<Section> secs(2 * np + 1);
+  for (int i = 0; i <= np; ++i) secs[2 * i] = scan.section(i == np ? lim.theta_max : lim.theta_min + i * h);
+  for (int i = 0; i < np; ++i) secs[2 * i + 1] = scan.section(lim.theta_min + (i + 0.5) * h);
+  double area_w = 0.0, area_xy = 0.0, err_w = 0.0, err_xy = 0.0;
+  std::size_t most_intervals = 1;
+  for (std::size_t i = 0; i + 1 < secs.size(); ++i) {
+    const double g = 0.5 * h;
+    area_w += 0.5 * g * (secs[i].len + secs[i + 1].len);
+    area_xy += 0.5 * g * (secs[i].xy + secs[i + 1].xy);
+    err_w += 0.5 * g * std::abs(secs[i + 1].len - secs[i].len);
+    err_xy += 0.5 * g * std::abs(secs[i + 1].xy - secs[i].xy);
+  }
+  for (const Section& sec : secs) most_intervals = std::max(most_intervals, sec.intervals.size());
+  res.A_w = area_w, res.A_xy = area_xy, res.A_w_error = err_w, res.A_xy_error = err_xy;
+  // Would the full analysis tighten its roots? Its rule at these areas and 4× the intervals
+  // (its initial pass has 4× the sections).
+  const detail::RefinementTolerances tt = detail::refinement_tolerances(
+      refinement_scale(j, lim, wopt.area_rel_tol, area_w, area_xy, 4 * most_intervals));
+  res.nominal_roots = !(tt.y_root < kYTolRel * (lim.y_max - lim.y_min));
+  res.A_w_tol = err_w;  // what this pass delivers: it aims at no tolerance
+  res.y_root_tol = kYTolRel * (lim.y_max - lim.y_min);
+  return res;
+}
+
 }  // namespace
 
 std::vector<Interval> feasible_intervals(const Joint& j, const Spring& s, const Limits& lim,
@@ -466,6 +533,7 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
   require_valid(wopt, "analyse_workspace", "workspace options");
   WorkspaceResult res;
   SectionScanner scan(j, s, lim, sopt, wopt.ny, &res, &observer);
+  if (wopt.coarse) return coarse_pass(j, lim, wopt, scan, res);
   const double span = lim.theta_max - lim.theta_min;
   const int np = wopt.ntheta;
   const double h = span / np;
@@ -485,17 +553,7 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
   }
   for (const auto* v : {&ends, &mids})
     for (const Section& sec : *v) most_intervals = std::max(most_intervals, sec.intervals.size());
-  const double floor = 1e-9 * span * (lim.y_max - lim.y_min);
-  // The round-off floor of the tolerance and the root tolerance (detail/refinement_limits.hpp).
-  detail::RefinementScale sc;
-  sc.theta_span = span;
-  sc.y_range = lim.y_max - lim.y_min;
-  sc.y_abs_max = std::max(std::abs(lim.y_min), std::abs(lim.y_max));
-  sc.max_intervals = static_cast<int>(std::min<std::size_t>(most_intervals, 1 << 20));
-  const double c_min = std::cos(std::max(std::abs(lim.theta_min), std::abs(lim.theta_max)));
-  sc.xy_weight = std::max(std::abs(lim.y_min - j.geometry.d), std::abs(lim.y_max - j.geometry.d)) / (c_min * c_min);
-  sc.tol_w = wopt.area_rel_tol * std::max(est_w, floor);
-  sc.tol_xy = wopt.area_rel_tol * std::max(est_xy, floor);
+  const detail::RefinementScale sc = refinement_scale(j, lim, wopt.area_rel_tol, est_w, est_xy, most_intervals);
   const detail::RefinementTolerances tt = detail::refinement_tolerances(sc);
   if (tt.y_root < kYTolRel * sc.y_range) {  // the initial pass again, at the tighter roots
     scan.set_root_tol(tt.y_root);

@@ -71,14 +71,18 @@ TEST(FractionalCoils, IntegerNReproducesTheFormerPaperDesignFiguresBitForBit) {
   // REGRESSION SNAPSHOT (same origin as above): the paper's design at default options.
   // A_w, A_xy and feasible_samples retaken for issue 13 (panels with a change of topology
   // are refined by their trapezoid bound: A_w moved by 1.6e-11 relative, within its 4.9e-9
-  // estimate; min_fJ and the stress are unchanged).
+  // estimate; min_fJ and the stress are unchanged). Retaken again for issue 13's structure
+  // signature (a panel is smooth only if each interval end keeps its bounding constraint):
+  // A_w moved by 8.7e-11 (2.2e-9 relative) within its 4.7e-9 estimate, more panels are
+  // refined, so there are 4670 feasible samples instead of 3861 and the largest model
+  // stress over them rose by 4.6e-6 relative; min_fJ is unchanged.
   WorkspaceLoads loads;
   const WorkspaceResult w = workspace_of(10, &loads);
-  EXPECT_EQ(w.A_w, 0x1.3fdf3ac03f4aep-5);
+  EXPECT_EQ(w.A_w, 0x1.3fdf3acc356d3p-5);
   EXPECT_EQ(w.min_fJ, 0x1.d7d9a3645d8c3p+30);
-  EXPECT_EQ(w.A_xy, 0x1.e345bcd16a01ep-10);
-  EXPECT_EQ(loads.max_stress.tau_eq, 0x1.9cd4cb2aa908dp+28);
-  EXPECT_EQ(w.feasible_samples, 3861);
+  EXPECT_EQ(w.A_xy, 0x1.e345bcda84d9ap-10);
+  EXPECT_EQ(loads.max_stress.tau_eq, 0x1.9cd557d0d38f9p+28);
+  EXPECT_EQ(w.feasible_samples, 4670);
 }
 
 TEST(FractionalCoils, CoilCountAndSpans) {

@@ -132,6 +132,11 @@ struct RunOptions {
   int shard_count = 1;
   /// results_json: write every design in full detail (no compact rows; docs/RESULTS-FORMAT.md).
   bool full_detail = false;
+  /// Enumeration only: screen, then refine (screen.hpp): a design that a coarse pass
+  /// excludes for certain keeps its coarse evaluation. The front, optimal set, selection,
+  /// runner-up and reference are those of the exhaustive run. run_search refuses it for
+  /// other methods, and for a problem whose ntheta is not a multiple of kCoarseDivisor.
+  bool screen = false;
   /// Cancel hook (e.g. Ctrl-C in the Python module): polled by every worker before each
   /// evaluation of an enumeration, a stage, an NSGA-II batch or NLopt's snapping, on the
   /// calling thread as well; when it returns true the run stops and throws Cancelled.
@@ -190,6 +195,9 @@ struct SearchOutcome {
   std::vector<std::pair<int, int>> nsga2_history;
   double wall_s = 0.0;
   int threads = 1;
+  /// RunOptions::screen: true, and how many designs kept their coarse evaluation.
+  bool screened = false;
+  std::size_t screened_out = 0;
 };
 
 /// Runs the search the spec declares. Shards (RunOptions) apply to enumeration only.

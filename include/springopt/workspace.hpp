@@ -52,10 +52,23 @@ struct WorkspaceOptions {
   /// + 1 sections, run twice when a tight tolerance tightens the roots) and the 2 sections
   /// of each initial panel's first estimate.
   std::int64_t max_sections = 0;
+  /// The coarse pass of screening (docs/PERFORMANCE.md, "Screen, then refine"): only the
+  /// 2·(ntheta/kCoarseDivisor) + 1 sections of ntheta/kCoarseDivisor initial panels, with
+  /// no refinement, no second pass and no local search of min f_J. Those sections are
+  /// sections of the full analysis too (ntheta a multiple of kCoarseDivisor, θ computed
+  /// alike), so its feasible samples are a subset of the full analysis's whenever both
+  /// keep the nominal root tolerance: a minimum over the samples (min f_J, the smallest
+  /// inner-side length, ...) is then ≥ the full one and a maximum ≤. A_w is the
+  /// trapezoid over the sections, its error the monotone bound Σ h·|Δf|/2.
+  bool coarse = false;
   /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
   /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
   bool valid(std::string* why = nullptr) const;
 };
+
+/// The coarse pass uses 1/kCoarseDivisor of the initial θ panels (a power of 2, so that
+/// its θ values are bit for bit those of the full analysis).
+constexpr int kCoarseDivisor = 4;
 
 /// Result of the workspace analysis. Before analyse_workspace fills it, areas are −1
 /// and min_fJ is NaN, so an unfilled result cannot pass for a real one.
@@ -79,7 +92,16 @@ struct WorkspaceResult {
   double y_root_tol = -1.0;         ///< tolerance of the boundary roots [m]
   std::int64_t sections_evaluated = 0;
   std::int64_t panels_at_tolerance = 0, panels_at_floor = 0, panels_at_depth = 0, panels_at_budget = 0;
-  /// "budget", "depth", "floor" or "tolerance": the most binding limit that ended some panel.
+  /// True for a coarse pass (WorkspaceOptions::coarse). nominal_roots: the full analysis
+  /// would keep the nominal root tolerance at this pass's estimates of A_w and A_xy if its
+  /// sections held 4× this pass's most intervals (its initial pass has 4× the sections):
+  /// the condition under which this pass's samples are taken to be a subset of the full
+  /// analysis's. An assumption, not a proof: bench_coverage --coarse counts the designs
+  /// where it fails (docs/PERFORMANCE.md).
+  bool coarse = false;
+  bool nominal_roots = false;
+  /// "coarse", "budget", "depth", "floor" or "tolerance": the most binding limit that ended
+  /// some panel (a coarse pass has no panels).
   const char* refinement_limit() const;
   // Extremes over the feasible samples, for the spring maker's checks.
   double y_feasible_min = std::numeric_limits<double>::quiet_NaN();  ///< smallest working length [m]
@@ -98,9 +120,12 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
                                   const SpringOptions& sopt, const WorkspaceOptions& wopt,
                                   const FeasibleObserver& observer = {});
 
-/// Feasible y-intervals at fixed θ, boundaries located to `y_tol` by bisection.
+/// Feasible y-interval at fixed θ. `lo_by` and `hi_by` name what bounds each end: the
+/// index 0–7 of the constraint margin (x − x_min, x_max − x, l_1 − l_min, l_2 − l_min,
+/// T_1 − T_min, T_2 − T_min, T_max − T_1, T_max − T_2), or −1 for the edge of the y domain.
 struct Interval {
   double lo, hi;
+  int lo_by = -1, hi_by = -1;
 };
 std::vector<Interval> feasible_intervals(const Joint& j, const Spring& s, const Limits& lim,
                                          const SpringOptions& sopt, double theta, int ny,

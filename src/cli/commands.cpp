@@ -188,7 +188,7 @@ int run_map(int argc, char** argv) {
 
 const char* kOptimiseHelp =
     "usage: springopt optimise PROBLEM.json [--out RESULTS.json] [--threads N] [--shard K/N] [--full-detail]\n"
-    "                          [--quiet]\n"
+    "                          [--screen] [--quiet]\n"
     "\n"
     "Runs the search the problem declares (/search: a product of series, a stock list, or\n"
     "continuous bounds with NLopt; enumeration, the paper's staged search or NLopt), applies\n"
@@ -201,11 +201,15 @@ const char* kOptimiseHelp =
     "  --full-detail every design in full detail (default: full detail for the front, the\n"
     "                optimal set, the selected, runner-up and reference designs, a compact row\n"
     "                for the others; docs/RESULTS-FORMAT.md)\n"
+    "  --screen      an enumeration only: a coarse pass over every design first; a design it\n"
+    "                excludes for certain keeps its coarse figures, the others are evaluated in\n"
+    "                full. The front, optimal set and selection are those of the exhaustive run\n"
+    "                (docs/PERFORMANCE.md, \"Screen, then refine\")\n"
     "  --quiet       no progress bar\n";
 
 int run_optimise(int argc, char** argv) {
   if (wants_help(argc, argv)) return std::fputs(kOptimiseHelp, stdout), 0;
-  const Args a = checked_out(parse_args(argc, argv, 2, {"out", "threads", "shard"}, {"quiet", "full-detail"}));
+  const Args a = checked_out(parse_args(argc, argv, 2, {"out", "threads", "shard"}, {"quiet", "full-detail", "screen"}));
   const Problem p = problem_arg(a, "optimise");
   if (!p.raw.contains("search")) throw InputError(p.file + ": /search: value (missing): optimise needs a search section");
   const SearchSpec spec = parse_search(p);
@@ -213,6 +217,12 @@ int run_optimise(int argc, char** argv) {
   ro.threads = a.integer("threads", 1, 1024).value_or(0);
   ro.progress = !a.flag("quiet");
   ro.full_detail = a.flag("full-detail");
+  ro.screen = a.flag("screen");
+  if (ro.screen && spec.method != Method::enumerate)
+    throw InputError("--screen: only an enumeration can be screened (the problem's /search/method is not \"enumerate\")");
+  if (ro.screen && p.model.workspace.ntheta % kCoarseDivisor != 0)
+    throw InputError(p.file + ": /model/workspace/ntheta: value " + std::to_string(p.model.workspace.ntheta) +
+                     ": --screen needs a multiple of " + std::to_string(kCoarseDivisor));
   if (auto sh = a.value("shard")) {
     const auto slash = sh->find('/');
     const auto n = slash == std::string::npos ? std::nullopt : parse_integer(sh->substr(slash + 1), 1, kMaxShards);

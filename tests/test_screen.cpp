@@ -1,0 +1,206 @@
+// Screen, then refine (issue 13; src/screen.cpp, docs/PERFORMANCE.md "Screen, then refine").
+// Three claims, each against its own truth:
+// - the coarse pass's feasible samples are a subset of the full analysis's, bit for bit (the
+//   premise of every one-sided order the screen relies on);
+// - excluded_for_certain follows its truth table (hand-made evaluations);
+// - on the shipped enumerations, the screened run makes every decision of the exhaustive run:
+//   the same results document apart from the rows of the designs it screened out.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <set>
+#include <utility>
+
+#include "paper_fixture.hpp"
+#include "springopt/manufacturing.hpp"
+#include "springopt/results.hpp"
+#include "springopt/screen.hpp"
+
+using namespace springopt;
+using springopt::testing::paper_joint;
+using springopt::testing::paper_limits;
+using springopt::testing::paper_spring;
+
+namespace {
+
+const std::string kSource = SPRINGOPT_SOURCE_DIR;
+
+using Bits = std::pair<std::uint64_t, std::uint64_t>;
+Bits bits(const Pose& p) {
+  Bits b;
+  std::memcpy(&b.first, &p.y, sizeof p.y);
+  std::memcpy(&b.second, &p.theta, sizeof p.theta);
+  return b;
+}
+
+struct Samples {
+  std::set<Bits> poses;
+  double min_fJ = 1e300;
+  WorkspaceResult result;
+  WorkspaceLoads loads;
+};
+
+Samples samples_of(const Spring& s, bool coarse) {
+  Samples out;
+  WorkspaceOptions wo;
+  wo.coarse = coarse;
+  WorkspaceLoads* loads = &out.loads;
+  const FeasibleObserver obs = [&](const PoseMechanics& pm) {
+    out.poses.insert(bits(pm.kin.pose));
+    out.min_fJ = std::min(out.min_fJ, pm.joint.f);
+    accumulate(loads, s, pm);
+  };
+  out.result = analyse_workspace(paper_joint(), s, paper_limits(), {}, wo, obs);
+  return out;
+}
+
+}  // namespace
+
+// Catches: θ of the coarse sections computed another way than the full analysis's (one ulp
+// apart gives other roots), another y grid or root tolerance, a local search in the coarse
+// pass (its poses are not samples of the full run).
+TEST(Screen, CoarseSamplesAreASubsetOfTheFullAnalysisBitForBit) {
+  int nested = 0;
+  for (const Spring& s : {paper_spring(10, 4, 0.015, 0.0015), paper_spring(10, 4, 0.0325, 0.00075),
+                          paper_spring(5, 1, 0.025, 0.002), paper_spring(25, 2, 0.0325, 0.001)}) {
+    const Samples c = samples_of(s, true), f = samples_of(s, false);
+    ASSERT_TRUE(c.result.coarse);
+    // nominal_roots is a prediction from the coarse pass: when it says the full analysis
+    // keeps the nominal roots, it must (the cliff design does tighten them and must not be
+    // predicted not to).
+    const double nominal = 1e-10 * (paper_limits().y_max - paper_limits().y_min);
+    if (c.result.nominal_roots) EXPECT_EQ(f.result.y_root_tol, nominal) << s.n << " " << s.R << " " << s.r;
+    if (f.result.y_root_tol < nominal) EXPECT_FALSE(c.result.nominal_roots);
+    if (!c.result.nominal_roots) continue;
+    ++nested;
+    EXPECT_GT(c.poses.size(), 10u);
+    EXPECT_LT(c.result.sections_evaluated, f.result.sections_evaluated);
+    EXPECT_EQ(c.result.sections_evaluated, 2 * 32 / kCoarseDivisor + 1);
+    for (const Bits& b : c.poses) EXPECT_TRUE(f.poses.count(b)) << "a coarse sample the full run does not take";
+    // The one-sided orders that follow (screen.hpp, Dependence).
+    EXPECT_EQ(c.result.min_fJ, c.min_fJ);  // the smallest sample: no local search
+    EXPECT_GE(c.result.min_fJ, f.result.min_fJ);
+    EXPECT_GE(c.loads.min_inner_length, f.loads.min_inner_length);
+    EXPECT_GE(c.result.y_feasible_min, f.result.y_feasible_min);
+    EXPECT_LE(c.result.max_tension, f.result.max_tension);
+    EXPECT_LE(c.loads.max_stress.tau_eq, f.loads.max_stress.tau_eq);
+    EXPECT_STREQ(c.result.refinement_limit(), "coarse");
+    // nominal_roots assumes the coarse areas within 4× of the full ones.
+    EXPECT_GT(c.result.A_w, 0.25 * f.result.A_w);
+    EXPECT_LT(c.result.A_w, 4.0 * f.result.A_w);
+  }
+  EXPECT_GE(nested, 2);  // the paper's design and the thick-wire one
+}
+
+// A coarse pass needs ntheta to be a multiple of kCoarseDivisor: refused with its reason.
+TEST(Screen, CoarsePassRefusesAnNthetaItCannotNest) {
+  WorkspaceOptions wo;
+  wo.coarse = true;
+  wo.ntheta = 30;
+  std::string why;
+  EXPECT_FALSE(wo.valid(&why));
+  EXPECT_NE(why.find("ntheta"), std::string::npos) << why;
+  EXPECT_THROW(analyse_workspace(paper_joint(), paper_spring(10, 4, 0.015, 0.0015), paper_limits(), {}, wo),
+               std::invalid_argument);
+}
+
+namespace {
+
+Evaluation coarse_evaluation() {
+  Evaluation e;
+  e.workspace.coarse = true;
+  e.workspace.nominal_roots = true;
+  e.workspace.A_w = 0.03;
+  e.workspace.A_w_error = 1e-4;
+  e.workspace.min_fJ = 2e9;  // the smallest coarse sample
+  e.mass = 0.01;
+  CheckResult wl{"working_length_inner", 0.04, 0.05, "m", ">=", CheckResult::Status::fail, "", false};
+  CheckResult sl{"solid_length", 0.02, 0.1, "m", "<", CheckResult::Status::pass, "", false};
+  e.checks = {wl, sl};
+  return e;
+}
+
+SearchSpec with(std::vector<FigureConstraint> cs) {
+  SearchSpec s;
+  s.constraints = std::move(cs);
+  return s;
+}
+FigureConstraint figure_at_least(const char* f, double v) { return {f, true, v, "", "", false}; }
+FigureConstraint figure_at_most(const char* f, double v) { return {f, false, v, "", "", false}; }
+FigureConstraint check(const char* c) { return {"", true, 0.0, c, "", false}; }
+
+}  // namespace
+
+// The truth table of excluded_for_certain, worked by hand from the orders of screen.hpp.
+TEST(Screen, ExcludedForCertainFollowsTheOrderOfEachFigure) {
+  const Evaluation e = coarse_evaluation();
+  // min_fJ is a minimum over samples: the full value is ≤ 2e9.
+  EXPECT_TRUE(excluded_for_certain(with({figure_at_least("min_fJ", 3e9)}), e));   // fails, and stays failed
+  EXPECT_FALSE(excluded_for_certain(with({figure_at_least("min_fJ", 1e9)}), e));  // passes: may fail in full
+  // "≤" of a minimum: a pass is certain, so it does not keep a certain fail elsewhere from counting.
+  EXPECT_TRUE(excluded_for_certain(with({figure_at_most("min_fJ", 3e9), figure_at_most("mass", 0.001)}), e));
+  EXPECT_FALSE(excluded_for_certain(with({figure_at_most("min_fJ", 1e9), figure_at_most("mass", 0.001)}), e));
+  // An exact figure decides alone, either way.
+  EXPECT_TRUE(excluded_for_certain(with({figure_at_most("mass", 0.001)}), e));
+  EXPECT_FALSE(excluded_for_certain(with({figure_at_most("mass", 1.0)}), e));  // certain, but nothing fails
+  // A_w has no order: any constraint on it leaves the verdict open.
+  EXPECT_FALSE(excluded_for_certain(with({figure_at_most("mass", 0.001), figure_at_least("A_w", 0.01)}), e));
+  // A check on a minimum over samples that fails its "≥" limit is certain; an exact check too.
+  EXPECT_TRUE(excluded_for_certain(with({check("working_length_inner"), check("solid_length")}), e));
+  Evaluation passing = e;
+  passing.checks[0].status = CheckResult::Status::pass;
+  EXPECT_FALSE(excluded_for_certain(with({check("working_length_inner")}), passing));
+  passing.checks[1].status = CheckResult::Status::fail;  // solid_length fails: exact, but
+  EXPECT_FALSE(excluded_for_certain(with({check("all")}), passing));  // the other verdict is open
+  // Not a coarse evaluation, or one whose samples may not nest: never.
+  Evaluation full = e;
+  full.workspace.coarse = false;
+  EXPECT_FALSE(excluded_for_certain(with({figure_at_most("mass", 0.001)}), full));
+  Evaluation loose = e;
+  loose.workspace.nominal_roots = false;
+  EXPECT_FALSE(excluded_for_certain(with({figure_at_most("mass", 0.001)}), loose));
+}
+
+namespace {
+
+// The results document of a run with and without screening; the rows of the designs the
+// screened run kept coarse are taken out of both, and the screen's own record out of its.
+void expect_same_decisions(const std::string& problem) {
+  const Problem p = load_problem(kSource + "/problems/" + problem);
+  const SearchSpec s = parse_search(p);
+  RunOptions ro;
+  ro.threads = 2;
+  SearchOutcome a = run_search(p, s, ro);
+  ro.screen = true;
+  SearchOutcome b = run_search(p, s, ro);
+  ASSERT_TRUE(b.screened);
+  ASSERT_EQ(a.evaluations.size(), b.evaluations.size());
+  const auto ra = report_reference(p, s, &a), rb = report_reference(p, s, &b);
+  RunOptions full;
+  full.full_detail = true;
+  nlohmann::json ja = results_json(p, s, a, ra, full), jb = results_json(p, s, b, rb, full);
+  std::size_t kept_coarse = 0;
+  for (std::size_t i = 0; i < b.evaluations.size(); ++i) {
+    if (!b.evaluations[i].workspace.coarse) continue;
+    ++kept_coarse;
+    EXPECT_FALSE(a.admissible[i]) << problem << ": design " << i << " screened out but admissible";
+    ja["designs"][i] = nullptr, jb["designs"][i] = nullptr;
+  }
+  EXPECT_EQ(kept_coarse, b.screened_out);
+  jb["search"].erase("screen");
+  for (auto it = ja.begin(); it != ja.end(); ++it) EXPECT_EQ(it.value(), jb[it.key()]) << problem << ": /" << it.key();
+  std::printf("%s: %zu of %zu designs screened out\n", problem.c_str(), kept_coarse, b.evaluations.size());
+}
+
+}  // namespace
+
+TEST(Screen, ChangesNoDecisionOnTheVendorLists) {
+  expect_same_decisions("vendor-example.json");
+  expect_same_decisions("example-stock.json");
+}
+
+// Slow (the 1764-design product twice): label `slow`.
+TEST(ScreenProduct, ChangesNoDecisionOnThePapersProductAndItsTradeoff) {
+  expect_same_decisions("zhang2020-full.json");
+  expect_same_decisions("zhang2020-tradeoff.json");
+}
