@@ -67,7 +67,11 @@ add_library(springopt_lib
   src/front_selection.cpp
   src/nsga2_search.cpp
   src/selection.cpp
-  src/search.cpp
+  src/search/archive.cpp
+  src/search/select.cpp
+  src/search/parse.cpp
+  src/search/nlopt.cpp
+  src/search/run.cpp
   src/results.cpp
   src/results_check.cpp
   src/run_record.cpp

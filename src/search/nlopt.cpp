@@ -1,0 +1,240 @@
+// The continuous search with NLopt (docs/SEARCH.md, "NLopt"): a global then a local
+// derivative-free phase over (n, R, r) with n relaxed to a real, then the catalogue
+// neighbours of the optimum, evaluated exactly.
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "internal.hpp"
+#include "springopt/reasons.hpp"
+
+namespace springopt::search_detail {
+namespace {
+
+// How far a design is from passing a check constraint, for the continuous search: 0 when it
+// passes; for a failed check with a value and a limit, the relative distance |value − limit|/|limit|
+// (at least 1e-3, so that a fail is never within COBYLA's tolerance); 1 when not evaluable.
+// A graded violation lets the optimiser move towards designs that pass (a 0/1 step gives it
+// no direction).
+double check_violation(const FigureConstraint& c, const Evaluation& e) {
+  SearchSpec one;
+  one.constraints = {c};
+  double v = 0.0;
+  for (const Exclusion& x : exclusions(one, e)) {
+    const bool graded = x.status == "fail" && std::isfinite(x.value) && std::isfinite(x.limit) && x.limit != 0.0;
+    v = std::max(v, graded ? std::max(1e-3, std::abs(x.value - x.limit) / std::abs(x.limit)) : 1.0);
+  }
+  return v;
+}
+
+nlopt::algorithm algorithm_by_name(const std::string& name, const std::string& where) {
+  static const std::map<std::string, nlopt::algorithm> known = {
+      {"GN_DIRECT", nlopt::GN_DIRECT},       {"GN_DIRECT_L", nlopt::GN_DIRECT_L},
+      {"GN_CRS2_LM", nlopt::GN_CRS2_LM},     {"GN_ISRES", nlopt::GN_ISRES},
+      {"GN_ESCH", nlopt::GN_ESCH},           {"LN_COBYLA", nlopt::LN_COBYLA},
+      {"LN_BOBYQA", nlopt::LN_BOBYQA},       {"LN_NELDERMEAD", nlopt::LN_NELDERMEAD},
+      {"LN_SBPLX", nlopt::LN_SBPLX}};
+  auto it = known.find(name);
+  if (it == known.end()) throw InputError(where + ": unknown NLopt algorithm \"" + name + "\"");
+  return it->second;
+}
+
+const char* result_name(int r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "SUCCESS";
+    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
+    case nlopt::FAILURE: return "FAILURE";
+    case nlopt::INVALID_ARGS: return "INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED: return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP: return "FORCED_STOP";
+  }
+  return "UNKNOWN";
+}
+
+// The continuous objective at (n, R, r): the primary objective with n relaxed to a real
+// by linear interpolation between the neighbouring whole numbers of coils, and the
+// constraints as penalties (for the global phase) or returned separately (local phase).
+struct ContinuousModel {
+  const Problem& p;
+  const SearchSpec& s;
+  int material;
+  int calls = 0;
+
+  Evaluation at(int n, double R, double r) {
+    Design d;
+    d.n = n;
+    d.material = material;
+    d.R = R;
+    d.r = r;
+    return evaluate_design(p, d, "nlopt");
+  }
+  // Returns (objective to maximise, worst constraint violation ≥ 0).
+  std::pair<double, double> operator()(const std::vector<double>& x) {
+    ++calls;
+    // A local method fed extreme values may propose a non-finite point: score it as the
+    // worst point rather than casting NaN to int (which reads as n = INT_MIN).
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2])) return {-kWorst, kWorst};
+    const double n = std::clamp(x[0], s.continuous.n_lo, s.continuous.n_hi);
+    const int lo = static_cast<int>(std::floor(n));
+    const double t = n - lo;
+    const Evaluation a = at(lo, x[1], x[2]);
+    const Evaluation b = t > 0.0 ? at(lo + 1, x[1], x[2]) : a;
+    const Objective& obj = s.objectives.front();
+    // sign · figure, interpolated in n ("larger is better" for sign = +1, "smaller" for
+    // −1); an undefined figure (NaN) is the worst value for either sign, and finite, so
+    // that the optimisers' arithmetic stays finite.
+    auto lerp = [&](const std::string& f, double sign) {
+      const double fa = figure(a, f), fb = figure(b, f);
+      return (1.0 - t) * (std::isnan(fa) ? -kWorst : sign * fa) + t * (std::isnan(fb) ? -kWorst : sign * fb);
+    };
+    const double v = lerp(obj.figure, obj.maximise ? 1.0 : -1.0);
+    double viol = 0.0;
+    for (const FigureConstraint& c : s.constraints) {
+      if (!c.check.empty()) {  // a maker's check: violation 1 where it fails, interpolated in n
+        const double fa = check_violation(c, a), fb = check_violation(c, b);
+        viol = std::max(viol, (1.0 - t) * fa + t * fb);
+        continue;
+      }
+      // value − F for ">=", F − value for "<=": sign · value − sign · F.
+      const double sign = c.at_least ? 1.0 : -1.0;
+      const double g = sign * c.value - lerp(c.figure, sign);
+      viol = std::max(viol, g / std::max(std::abs(c.value), 1e-300));
+    }
+    return {v, viol};
+  }
+  static constexpr double kWorst = 1e30;  ///< |score| of an undefined figure
+};
+
+struct CallbackState {
+  ContinuousModel* model;
+  nlopt::opt* opt;
+  std::exception_ptr error;
+  bool penalise;
+  double scale;
+};
+
+// NLopt swallows exceptions thrown in callbacks (docs/STYLE.md, rule 10): keep it, stop, rethrow.
+double nlopt_objective(unsigned, const double* x, double*, void* data) {
+  auto* st = static_cast<CallbackState*>(data);
+  try {
+    const auto [v, viol] = (*st->model)(std::vector<double>(x, x + 3));
+    return st->penalise ? v - st->scale * viol : v;
+  } catch (...) {
+    st->error = std::current_exception();
+    st->opt->force_stop();
+    return 0.0;
+  }
+}
+
+double nlopt_constraint(unsigned, const double* x, double*, void* data) {
+  auto* st = static_cast<CallbackState*>(data);
+  try {
+    return (*st->model)(std::vector<double>(x, x + 3)).second;
+  } catch (...) {
+    st->error = std::current_exception();
+    st->opt->force_stop();
+    return 0.0;
+  }
+}
+
+// Runs one NLopt phase. The callbacks keep the first exception and force a stop; it is
+// rethrown here as it was (docs/STYLE.md, rule 10). A round-off stop keeps the best point found.
+nlopt::result optimize_keeping_errors(nlopt::opt& opt, CallbackState& st, std::vector<double>* x, double* best) {
+  nlopt::result r = nlopt::FAILURE;
+  try {
+    r = opt.optimize(*x, *best);
+  } catch (const nlopt::forced_stop&) {
+    r = nlopt::FORCED_STOP;
+  } catch (const nlopt::roundoff_limited&) {
+    r = nlopt::ROUNDOFF_LIMITED;
+  } catch (const std::exception&) {
+    if (!st.error) throw;
+  }
+  if (st.error) std::rethrow_exception(st.error);
+  return r;
+}
+
+// Nearest series values below and above x (one value if x is a series value or out of range).
+std::vector<double> bracket(std::vector<double> values, double x) {
+  std::sort(values.begin(), values.end());
+  auto hi = std::lower_bound(values.begin(), values.end(), x);
+  std::vector<double> out;
+  if (hi != values.end()) out.push_back(*hi);
+  if (hi != values.begin() && (hi == values.end() || *hi != x)) out.push_back(*(hi - 1));
+  return out;
+}
+
+}  // namespace
+
+void check_nlopt_algorithm(const std::string& name, const std::string& where) { algorithm_by_name(name, where); }
+
+void run_nlopt(const Problem& p, const SearchSpec& s, const RunOptions& o, SearchOutcome* out,
+               std::map<std::string, std::size_t>* seen, std::vector<std::size_t>* candidates) {
+  const ContinuousSpace& cs = s.continuous;
+  for (int material : cs.materials) {
+    ContinuousModel model{p, s, material};
+    NloptOutcome no;
+    no.material = material;
+    no.global_algorithm = s.nlopt.global;
+    no.local_algorithm = s.nlopt.local;
+    const std::vector<double> lb = {cs.n_lo, cs.R_lo, cs.r_lo}, ub = {cs.n_hi, cs.R_hi, cs.r_hi};
+    std::vector<double> x = {0.5 * (lb[0] + ub[0]), 0.5 * (lb[1] + ub[1]), 0.5 * (lb[2] + ub[2])};
+    double best = 0.0;
+    {
+      nlopt::opt g(algorithm_by_name(s.nlopt.global, p.file + ": /search/nlopt/global"), 3);
+      CallbackState st{&model, &g, nullptr, true, 0.0};
+      // Penalty scale: a 100 % constraint violation costs the whole objective range seen.
+      st.scale = std::abs(model(x).first) + 1e-300;
+      g.set_lower_bounds(lb);
+      g.set_upper_bounds(ub);
+      g.set_max_objective(nlopt_objective, &st);
+      g.set_maxeval(s.nlopt.max_evals_global);
+      const nlopt::result r = optimize_keeping_errors(g, st, &x, &best);
+      no.global_result = r;
+      no.global_result_name = result_name(r);
+    }
+    {
+      nlopt::opt l(algorithm_by_name(s.nlopt.local, p.file + ": /search/nlopt/local"), 3);
+      const bool cobyla = s.nlopt.local == "LN_COBYLA";
+      CallbackState st{&model, &l, nullptr, !cobyla, std::abs(best) + 1e-300};
+      l.set_lower_bounds(lb);
+      l.set_upper_bounds(ub);
+      l.set_max_objective(nlopt_objective, &st);
+      if (cobyla && !s.constraints.empty()) l.add_inequality_constraint(nlopt_constraint, &st, 1e-6);
+      l.set_maxeval(s.nlopt.max_evals_local);
+      l.set_xtol_rel(s.nlopt.xtol_rel);
+      const nlopt::result r = optimize_keeping_errors(l, st, &x, &best);
+      no.local_result = r;
+      no.local_result_name = result_name(r);
+    }
+    no.evaluations = model.calls;
+    no.n = x[0];
+    no.R = x[1];
+    no.r = x[2];
+    no.objective = best;
+    // Snap: every combination of the nearest catalogue values around the optimum.
+    std::vector<Design> snap;
+    for (double n : bracket(std::vector<double>(cs.snap.n.begin(), cs.snap.n.end()), x[0]))
+      for (double R : bracket(cs.snap.R, x[1]))
+        for (double r : bracket(cs.snap.r, x[2])) {
+          Design d;
+          d.n = static_cast<int>(n);
+          d.material = material;
+          d.R = R;
+          d.r = r;
+          if (r < R) snap.push_back(d);
+        }
+    no.snapped = add_designs(p, snap, o.threads > 0 ? o.threads : s.threads, o.progress, out, seen, o.cancel);
+    candidates->insert(candidates->end(), no.snapped.begin(), no.snapped.end());
+    out->nlopt.push_back(no);
+  }
+}
+
+}  // namespace springopt::search_detail

@@ -1,0 +1,250 @@
+// Parsing of a problem's "search", "objectives", "constraints", "selection" and
+// "reference" sections into a SearchSpec (InputError naming file, JSON path, value, rule).
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "internal.hpp"
+#include "springopt/bounds.hpp"
+#include "springopt/front_selection.hpp"
+#include "springopt/json_util.hpp"
+#include "springopt/nsga2_search.hpp"
+#include "springopt/reasons.hpp"
+
+namespace springopt {
+namespace {
+
+std::string base_dir_of(const Problem& p) {
+  if (p.file.empty() || p.file == "<memory>") return ".";
+  const std::filesystem::path parent = std::filesystem::path(p.file).parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
+std::string resolve(const std::string& base, const std::string& file) {
+  const std::filesystem::path f(file);
+  return f.is_absolute() ? file : (std::filesystem::path(base) / f).string();
+}
+
+void check_figure(const JsonObject& o, const char* key, const std::string& name) {
+  const auto& all = figure_names();
+  if (std::find(all.begin(), all.end(), name) != all.end()) return;
+  std::string list;
+  for (const auto& f : all) list += (list.empty() ? "" : ", ") + f;
+  o.fail(key, "unknown figure (figures: " + list + ")");
+}
+
+Series parse_series_ref(const JsonObject& o, const char* key, const std::string& base,
+                        std::string* source) {
+  const nlohmann::json& v = o.at(key);
+  if (v.is_string()) {
+    *source = resolve(base, v.get<std::string>());
+    try {
+      return load_series(*source);
+    } catch (const InputError& e) {
+      if (!std::filesystem::is_regular_file(*source))
+        o.fail(key, "cannot open series file " + *source);
+      throw;
+    }
+  }
+  *source = "inline";
+  return parse_series(v, o.where(), o.path_of(key));
+}
+
+std::vector<double> bounds_of(const JsonObject& o, const char* key) {
+  const nlohmann::json& v = o.at(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+    o.fail(key, "must be [lower, upper], two numbers");
+  const double lo = v[0].get<double>(), hi = v[1].get<double>();
+  if (!(lo > 0.0) || !(hi > lo)) o.fail(key, "must satisfy 0 < lower < upper");
+  return {lo, hi};
+}
+
+Stage parse_stage(const JsonObject& o) {
+  o.allow_only({"name", "vary", "fixed"});
+  Stage st;
+  st.name = o.string("name");
+  const nlohmann::json& vary = o.at("vary");
+  static const std::set<std::string> params = {"n", "material", "R", "r"};
+  if (!vary.is_array() || vary.empty()) o.fail("vary", "must be a non-empty array of parameter names (n, material, R, r)");
+  for (const auto& v : vary) {
+    if (!v.is_string() || !params.count(v.get<std::string>()))
+      o.fail("vary", "each entry must be one of \"n\", \"material\", \"R\", \"r\"");
+    if (std::count(st.vary.begin(), st.vary.end(), v.get<std::string>()))
+      o.fail("vary", "lists " + v.get<std::string>() + " twice");
+    st.vary.push_back(v.get<std::string>());
+  }
+  if (o.has("fixed")) {
+    const JsonObject f = o.object("fixed");
+    for (const char* k : {"n", "material", "R", "r"}) {
+      if (!f.has(k)) continue;
+      if (std::count(st.vary.begin(), st.vary.end(), k)) f.fail(k, "is also in /vary");
+      st.fixed[k] = (std::string(k) == "n" || std::string(k) == "material") ? f.integer(k) : f.positive(k);
+    }
+    f.allow_only({"n", "material", "R", "r"});
+  }
+  return st;
+}
+
+}  // namespace
+
+SearchSpec parse_search(const Problem& p) {
+  const std::string where = p.file;
+  const std::string base = base_dir_of(p);
+  const JsonObject root(p.raw, where, "");
+  SearchSpec s;
+  const JsonObject so = root.object("search");
+  so.allow_only({"space", "method", "stages", "nlopt", "nsga2", "threads"});
+  const JsonObject sp = so.object("space");
+  const std::string kind = sp.choice("kind", {"product", "stock", "continuous"}, "");
+  if (kind.empty()) sp.fail("kind", "required: \"product\", \"stock\" or \"continuous\"");
+  if (kind == "product") {
+    sp.allow_only({"kind", "series"});
+    s.kind = SpaceKind::product;
+    s.series = parse_series_ref(sp, "series", base, &s.space_source);
+    const std::vector<Design> all = expand(s.series);
+    check_materials(all, p.materials, s.space_source == "inline" ? where + ": /search/space/series" : s.space_source);
+  } else if (kind == "stock") {
+    sp.allow_only({"kind", "file", "columns", "delimiter", "decimal", "max_errors", "rate_tolerance"});
+    s.kind = SpaceKind::stock;
+    s.space_source = resolve(base, sp.string("file"));
+    if (!std::filesystem::is_regular_file(s.space_source))
+      sp.fail("file", "cannot open stock list " + s.space_source);
+    StockListOptions options = parse_stock_options(sp, base);
+    options.materials = &p.materials;
+    s.stock = load_stock_list(s.space_source, options);
+    check_materials(designs_of(s.stock), p.materials, s.space_source);
+  } else {
+    sp.allow_only({"kind", "materials", "n", "R", "r", "snap_series"});
+    s.kind = SpaceKind::continuous;
+    const nlohmann::json& mats = sp.at("materials");
+    if (!mats.is_array() || mats.empty()) sp.fail("materials", "must be a non-empty array of material ids");
+    for (const auto& m : mats) {
+      if (!m.is_number_integer() || !find_material(p.materials, m.get<int>()))
+        sp.fail("materials", "each entry must be a known material id");
+      s.continuous.materials.push_back(m.get<int>());
+    }
+    const auto n = bounds_of(sp, "n"), R = bounds_of(sp, "R"), r = bounds_of(sp, "r");
+    if (n[0] < 1.0) sp.fail("n", "lower bound must be >= 1 coil");
+    if (r[1] >= R[0]) sp.fail("r", "upper bound must be below the lower bound of R (wire radius < coil radius)");
+    // Every corner of the box must be a spring the bounds admit (bounds.hpp).
+    for (double nn : n)
+      for (double RR : R)
+        for (double rr : r)
+          if (const auto v = bounds::spring_violation(nn, RR, rr, p.free_height))
+            sp.fail(v.key.c_str(), "the corner n = " + std::to_string(nn) + ", R = " + std::to_string(RR) + ", r = " +
+                                       std::to_string(rr) + " breaks a bound: " + v.key + " " + v.rule);
+    s.continuous.n_lo = n[0], s.continuous.n_hi = n[1];
+    s.continuous.R_lo = R[0], s.continuous.R_hi = R[1];
+    s.continuous.r_lo = r[0], s.continuous.r_hi = r[1];
+    s.continuous.snap = parse_series_ref(sp, "snap_series", base, &s.space_source);
+  }
+  const std::string method = so.choice("method", {"enumerate", "staged", "nlopt", "nsga2"}, "enumerate");
+  s.method = method == "staged" ? Method::staged : method == "nlopt" ? Method::nlopt
+           : method == "nsga2" ? Method::nsga2 : Method::enumerate;
+  parse_nsga2(so, &s);  // nsga2_search.hpp
+  if ((s.method == Method::nlopt) != (s.kind == SpaceKind::continuous))
+    so.fail("method", "\"nlopt\" goes with a continuous space, and a continuous space needs \"nlopt\"");
+  if (s.method == Method::staged) {
+    if (s.kind != SpaceKind::product) so.fail("method", "\"staged\" needs a product space (the series gives each stage's values)");
+    const nlohmann::json& stages = so.at("stages");
+    if (!stages.is_array() || stages.empty()) so.fail("stages", "must be a non-empty array of stages");
+    for (std::size_t i = 0; i < stages.size(); ++i)
+      s.stages.push_back(parse_stage(JsonObject(stages[i], where, "/search/stages/" + std::to_string(i))));
+  } else if (so.has("stages")) {
+    so.fail("stages", "only a \"staged\" search has stages");
+  }
+  if (so.has("nlopt")) {
+    const JsonObject no = so.object("nlopt");
+    no.allow_only({"global", "local", "max_evals_global", "max_evals_local", "xtol_rel"});
+    s.nlopt.global = no.string("global", s.nlopt.global);
+    s.nlopt.local = no.string("local", s.nlopt.local);
+    search_detail::check_nlopt_algorithm(s.nlopt.global, where + ": /search/nlopt/global");
+    search_detail::check_nlopt_algorithm(s.nlopt.local, where + ": /search/nlopt/local");
+    if (s.nlopt.global.rfind("GN_", 0) != 0) no.fail("global", "must be a global derivative-free method (GN_...)");
+    if (s.nlopt.local.rfind("LN_", 0) != 0) no.fail("local", "must be a local derivative-free method (LN_...)");
+    s.nlopt.max_evals_global = no.integer("max_evals_global", s.nlopt.max_evals_global);
+    s.nlopt.max_evals_local = no.integer("max_evals_local", s.nlopt.max_evals_local);
+    if (s.nlopt.max_evals_global < 1 || s.nlopt.max_evals_global > 100000) no.fail("max_evals_global", "must be in [1, 100000]");
+    if (s.nlopt.max_evals_local < 1 || s.nlopt.max_evals_local > 100000) no.fail("max_evals_local", "must be in [1, 100000]");
+    s.nlopt.xtol_rel = no.positive("xtol_rel", s.nlopt.xtol_rel);
+  }
+  s.threads = so.integer("threads", 0);
+  if (s.threads < 0 || s.threads > 1024) so.fail("threads", "must be in [0, 1024] (0 = all cores)");
+
+  // Objectives for the Pareto front (default: A_w and min_fJ, both maximised).
+  if (root.has("objectives")) {
+    const nlohmann::json& arr = root.at("objectives");
+    if (!arr.is_array() || arr.empty()) root.fail("objectives", "must be a non-empty array");
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      const JsonObject o(arr[i], where, "/objectives/" + std::to_string(i));
+      o.allow_only({"figure", "sense", "reference"});
+      Objective ob;
+      ob.figure = o.string("figure");
+      check_figure(o, "figure", ob.figure);
+      ob.maximise = o.choice("sense", {"max", "min"}, "max") == "max";
+      if (o.has("reference")) ob.reference = o.number("reference");
+      s.objectives.push_back(ob);
+    }
+  } else {
+    s.objectives = {{"A_w", true, std::nullopt}, {"min_fJ", true, std::nullopt}};
+  }
+  if (root.has("constraints")) {
+    const nlohmann::json& arr = root.at("constraints");
+    if (!arr.is_array()) root.fail("constraints", "must be an array");
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      const JsonObject o(arr[i], where, "/constraints/" + std::to_string(i));
+      FigureConstraint c;
+      c.source = o.path();
+      if (o.has("check")) {
+        o.allow_only({"check"});
+        c.check = o.string("check");
+        const auto& names = check_names();
+        if (c.check != "all" && std::find(names.begin(), names.end(), c.check) == names.end()) {
+          std::string list = "all";
+          for (const auto& n : names) list += ", " + n;
+          o.fail("check", "unknown check (checks: " + list + ")");
+        }
+        s.constraints.push_back(c);
+        continue;
+      }
+      o.allow_only({"figure", "op", "value", "check"});
+      c.figure = o.string("figure");
+      check_figure(o, "figure", c.figure);
+      const std::string op = o.choice("op", {">=", "<="}, "");
+      if (op.empty()) o.fail("op", "required: \">=\" or \"<=\"");
+      c.at_least = op == ">=";
+      c.value = o.number("value");
+      s.constraints.push_back(c);
+    }
+  }
+  // The maker's checks that decide whether a spring works at all (unless /checks switches
+  // them off): appended after the problem's own constraints.
+  for (const FigureConstraint& c : default_constraints(p.checks.default_constraints, s.constraints))
+    s.constraints.push_back(c);
+  if (root.has("selection")) {
+    s.selection = parse_selection(root.at("selection"), where, "/selection");
+    for (std::size_t i = 0; i < s.selection.criteria.size(); ++i) {
+      const JsonObject c(root.at("selection").at("criteria")[i], where, "/selection/criteria/" + std::to_string(i));
+      check_figure(c, "figure", s.selection.criteria[i].figure);
+      if (s.selection.criteria[i].tie.kind == TieRule::Kind::tolerance && !p.tolerances)
+        c.object("tie").fail("kind", "a \"tolerance\" tie needs the problem's /tolerances block (docs/TOLERANCES.md)");
+      if (s.selection.criteria[i].tie.kind == TieRule::Kind::error_estimate &&
+          !figure_has_error(s.selection.criteria[i].figure))
+        JsonObject(c.at("tie"), where, c.path_of("tie")).fail("kind", "\"error_estimate\" needs a figure with an error estimate; " +
+                   s.selection.criteria[i].figure + " has none (docs/FIGURES.md)");
+    }
+    check_front_rule(s, JsonObject(root.at("selection"), where, "/selection"));
+  } else {  // the paper's rule: larger workspace first, larger min f_J second
+    s.selection.criteria = {{"A_w", true, {TieRule::Kind::error_estimate, 0.0}},
+                            {"min_fJ", true, {TieRule::Kind::none, 0.0}}};
+  }
+  if (root.has("reference")) {
+    const JsonObject r = root.object("reference");
+    r.allow_only({"label", "design"});
+    s.reference_label = r.string("label", "reference");
+    s.reference = parse_design_object(r.object("design"), p);
+  }
+  return s;
+}
+
+}  // namespace springopt
