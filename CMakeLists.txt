@@ -62,11 +62,16 @@ add_library(springopt_lib
   src/design_text.cpp
   src/vendor.cpp
   src/manufacturing.cpp
+  src/manufacturing_data.cpp
+  src/wire_stress.cpp
+  src/workspace_loads.cpp
   src/pareto.cpp
   src/pareto_metrics.cpp
   src/front_selection.cpp
   src/nsga2_search.cpp
   src/selection.cpp
+  src/parallel.cpp
+  src/paths.cpp
   src/search/archive.cpp
   src/search/select.cpp
   src/search/parse.cpp
@@ -121,8 +126,8 @@ target_link_libraries(springopt_report PUBLIC springopt_lib PRIVATE Threads::Thr
 target_compile_options(springopt_report PRIVATE -Wall -Wextra -Wpedantic)
 
 # The command-line tool.
-add_executable(springopt src/cli/main.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
-target_link_libraries(springopt PRIVATE springopt_report springopt_lib)
+add_executable(springopt src/cli/main.cpp src/cli/progress.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
+target_link_libraries(springopt PRIVATE springopt_report springopt_lib fmt::fmt)
 target_compile_options(springopt PRIVATE -Wall -Wextra -Wpedantic)
 
 if(SPRINGOPT_BUILD_TESTS)
@@ -170,6 +175,10 @@ if(SPRINGOPT_BUILD_TESTS)
     string(REGEX REPLACE "^test_" "" name ${stem})
     springopt_add_test(${name})
   endforeach()
+  # The CLI's progress printer is tested with the parallel loop it draws for.
+  target_sources(test_parallel PRIVATE src/cli/progress.cpp)
+  target_include_directories(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+  target_link_libraries(test_parallel PRIVATE fmt::fmt)
   # The independent oracle (tests/oracle/, shares no code with src/) for test_oracle.
   target_sources(test_oracle PRIVATE tests/oracle/helix_energy.cpp tests/oracle/workspace.cpp)
   target_include_directories(test_oracle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)

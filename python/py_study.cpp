@@ -5,6 +5,7 @@
 
 #include <pybind11/stl.h>
 
+#include "../src/cli/progress.hpp"
 #include "py_common.hpp"
 #include "springopt/expect.hpp"
 #include "springopt/results.hpp"
@@ -110,7 +111,7 @@ void bind_study(pyb::module_& m) {
         if (threads < 0 || threads > 1024)
           throw InputError("--threads \"" + std::to_string(threads) + "\": must be a decimal integer in [1, 1024]");
         r.ro.threads = threads;
-        r.ro.progress = progress;
+        r.ro.progress = progress ? cli::stderr_progress(false) : ProgressFn();  // drawn as the CLI draws it
         RunOptions run = r.ro;
         auto flag = std::make_shared<std::atomic<bool>>(false);
         run.cancel = signal_hook(flag);

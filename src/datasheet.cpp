@@ -9,8 +9,6 @@
 namespace springopt {
 namespace {
 
-nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
 const CheckResult* find_check(const Evaluation& e, const char* name) {
   for (const CheckResult& c : e.checks)
     if (c.name == name) return &c;
@@ -79,28 +77,28 @@ Datasheet datasheet(const Problem& p, const Evaluation& e) {
 nlohmann::json to_json(const Datasheet& s) {
   nlohmann::json j;
   if (!s.part.empty()) j["part"] = s.part;
-  j["d_mm"] = num(s.d_mm);
-  j["D_mm"] = num(s.D_mm);
-  j["OD_mm"] = num(s.OD_mm);
-  j["ID_mm"] = num(s.ID_mm);
-  j["spring_index"] = num(s.spring_index);
+  j["d_mm"] = number_or_null(s.d_mm);
+  j["D_mm"] = number_or_null(s.D_mm);
+  j["OD_mm"] = number_or_null(s.OD_mm);
+  j["ID_mm"] = number_or_null(s.ID_mm);
+  j["spring_index"] = number_or_null(s.spring_index);
   j["n_active"] = whole_or_number(s.n_active);
   j["n_total"] = whole_or_number(s.n_total);
   j["ends"] = s.ends;
-  j["L0_mm"] = num(s.L0_mm);
-  j["Lc_mm"] = num(s.Lc_mm);
-  j["Ln_mm"] = num(s.Ln_mm);
-  j["rate_N_per_mm"] = num(s.rate_N_per_mm);
-  j["Fc_N"] = num(s.Fc_N);
+  j["L0_mm"] = number_or_null(s.L0_mm);
+  j["Lc_mm"] = number_or_null(s.Lc_mm);
+  j["Ln_mm"] = number_or_null(s.Ln_mm);
+  j["rate_N_per_mm"] = number_or_null(s.rate_N_per_mm);
+  j["Fc_N"] = number_or_null(s.Fc_N);
   j["extreme_poses"] = {
-      {"longest", {{"length_mm", num(s.L1_mm)}, {"force_N", num(s.F1_N)}, {"y_mm", num(s.L1_y_mm)}, {"theta", num(s.L1_theta)}}},
-      {"shortest", {{"length_mm", num(s.L2_mm)}, {"force_N", num(s.F2_N)}, {"y_mm", num(s.L2_y_mm)}, {"theta", num(s.L2_theta)}}},
+      {"longest", {{"length_mm", number_or_null(s.L1_mm)}, {"force_N", number_or_null(s.F1_N)}, {"y_mm", number_or_null(s.L1_y_mm)}, {"theta", number_or_null(s.L1_theta)}}},
+      {"shortest", {{"length_mm", number_or_null(s.L2_mm)}, {"force_N", number_or_null(s.F2_N)}, {"y_mm", number_or_null(s.L2_y_mm)}, {"theta", number_or_null(s.L2_theta)}}},
       {"largest_model_force",
-       {{"force_N", num(s.F_max_model_N)}, {"y_mm", num(s.F_max_y_mm)}, {"theta", num(s.F_max_theta)}}}};
+       {{"force_N", number_or_null(s.F_max_model_N)}, {"y_mm", number_or_null(s.F_max_y_mm)}, {"theta", number_or_null(s.F_max_theta)}}}};
   nlohmann::json line = nlohmann::json::array();
   const double k = s.rate_N_per_mm;
   auto point = [&](const char* name, double L) {
-    if (std::isfinite(L)) line.push_back({{"point", name}, {"length_mm", L}, {"force_N", num(k * (s.L0_mm - L))}});
+    if (std::isfinite(L)) line.push_back({{"point", name}, {"length_mm", L}, {"force_N", number_or_null(k * (s.L0_mm - L))}});
   };
   point("L0", s.L0_mm);
   point("L1", s.L1_mm);
@@ -108,10 +106,10 @@ nlohmann::json to_json(const Datasheet& s) {
   point("Ln", s.Ln_mm);
   point("Lc", s.Lc_mm);
   j["force_deflection"] = line;
-  j["mass_g"] = num(s.mass_g);
-  j["stress_utilisation"] = num(s.stress_utilisation);
-  j["stress_utilisation_model"] = num(s.stress_utilisation_model);
-  j["solid_stress_utilisation"] = num(s.solid_stress_utilisation);
+  j["mass_g"] = number_or_null(s.mass_g);
+  j["stress_utilisation"] = number_or_null(s.stress_utilisation);
+  j["stress_utilisation_model"] = number_or_null(s.stress_utilisation_model);
+  j["solid_stress_utilisation"] = number_or_null(s.solid_stress_utilisation);
   j["tolerance"] = {{"standard", "EN 15800"}, {"grade", s.tolerance_grade}, {"note", s.tolerance_note}};
   return j;
 }

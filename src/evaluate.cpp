@@ -12,7 +12,6 @@
 namespace springopt {
 namespace {
 
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 template <class M>
 nlohmann::json rows(const M& m) {

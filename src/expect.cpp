@@ -9,6 +9,7 @@
 
 #include "springopt/json_util.hpp"
 #include "springopt/results.hpp"
+#include "springopt/paths.hpp"
 #include "markup.hpp"
 
 namespace springopt {
@@ -511,8 +512,7 @@ RebuiltRun rebuild_from_results(const nlohmann::json& j, const std::string& file
   RebuiltRun r;
   try {
     const std::string pfile = j.at("problem").at("file");
-    const std::filesystem::path parent = std::filesystem::path(pfile).parent_path();
-    r.problem = parse_problem(j.at("problem").at("document"), pfile, parent.empty() ? "." : parent.string());
+    r.problem = parse_problem(j.at("problem").at("document"), pfile, folder_of(pfile));
     r.problem.file = pfile;
     r.spec = parse_search(r.problem);
     for (const auto& d : j.at("designs")) r.out.evaluations.push_back(evaluation_from_json(d));

@@ -33,18 +33,23 @@ const FigureInterval kNoInterval;
 const FigureInterval& tol_A_w(const Evaluation& e) { return e.tolerance ? e.tolerance->A_w : kNoInterval; }
 const FigureInterval& tol_A_xy(const Evaluation& e) { return e.tolerance ? e.tolerance->A_xy : kNoInterval; }
 const FigureInterval& tol_min_fJ(const Evaluation& e) { return e.tolerance ? e.tolerance->min_fJ : kNoInterval; }
+std::array<double, 2> interval(const FigureInterval& i) { return {i.lo, i.hi}; }
 
 }  // namespace
 
 // One row per figure: name, unit, definition, value, error (nullptr: no estimate).
 const std::vector<FigureDef>& figure_table() {
-  static const std::vector<FigureDef> table = {
+  static const std::vector<FigureDef> table = [] {
+    std::vector<FigureDef> t = {
       {"A_w", "m*rad", "area of the wrench-feasible workspace in the (theta, y) plane",
-       [](const Evaluation& e) { return e.workspace.A_w; }, [](const Evaluation& e) { return e.workspace.A_w_error; }},
+       [](const Evaluation& e) { return e.workspace.A_w; }, [](const Evaluation& e) { return e.workspace.A_w_error; },
+       [](const Evaluation& e) { return interval(tol_A_w(e)); }},
       {"A_xy", "m^2", "area swept by the platform centre O2 in the x-y plane",
-       [](const Evaluation& e) { return e.workspace.A_xy; }, [](const Evaluation& e) { return e.workspace.A_xy_error; }},
+       [](const Evaluation& e) { return e.workspace.A_xy; }, [](const Evaluation& e) { return e.workspace.A_xy_error; },
+       [](const Evaluation& e) { return interval(tol_A_xy(e)); }},
       {"min_fJ", "f_J", "smallest joint stiffness index f_J over the workspace (sampled, then a local search)",
-       [](const Evaluation& e) { return e.workspace.min_fJ; }, nullptr},
+       [](const Evaluation& e) { return e.workspace.min_fJ; }, nullptr,
+       [](const Evaluation& e) { return interval(tol_min_fJ(e)); }},
       {"fJ_mean", "f_J", "area-weighted mean of f_J over the workspace (column scan)",
        [](const Evaluation& e) { return e.stats.fJ_mean; }, [](const Evaluation& e) { return e.stats.fJ_mean_error; }},
       {"fJ_p10", "f_J", "10th percentile of f_J by area: f_J is at least this on 90 % of the workspace",
@@ -88,23 +93,12 @@ const std::vector<FigureDef>& figure_table() {
        [](const Evaluation& e) { return tol_min_fJ(e).lo; }, nullptr},
       {"min_fJ_tol_hi", "f_J", "greatest min_fJ over the tolerance box (needs /tolerances)",
        [](const Evaluation& e) { return tol_min_fJ(e).hi; }, nullptr},
-      // The geometry a designer thinks in, and a stock list's vendor figures (vendor.hpp).
-      {"OD", "m", "outside diameter 2R + 2r", [](const Evaluation& e) { return *vendor_figure(e, "OD"); }, zero},
-      {"ID", "m", "inside diameter 2R - 2r", [](const Evaluation& e) { return *vendor_figure(e, "ID"); }, zero},
-      {"D", "m", "mean coil diameter 2R", [](const Evaluation& e) { return *vendor_figure(e, "D"); }, zero},
-      {"d", "m", "wire diameter 2r", [](const Evaluation& e) { return *vendor_figure(e, "d"); }, zero},
-      {"L0", "m", "free length (the spring's H0)", [](const Evaluation& e) { return *vendor_figure(e, "L0"); }, zero},
-      {"price", "currency", "the stock list's price of the part (NaN without one)",
-       [](const Evaluation& e) { return *vendor_figure(e, "price"); }, zero},
-      {"stock", "1", "the stock list's units in stock (NaN without)",
-       [](const Evaluation& e) { return *vendor_figure(e, "stock"); }, zero},
-      {"rate_published", "N/m", "the stock list's published rate (NaN without)",
-       [](const Evaluation& e) { return *vendor_figure(e, "rate_published"); }, zero},
-      {"rate_model", "N/m", "axial rate G d^4 / (8 D^3 n) of the straight spring",
-       [](const Evaluation& e) { return *vendor_figure(e, "rate_model"); }, zero},
-      {"rate_deviation", "1", "|rate_published / rate_model - 1| (NaN without a published rate)",
-       [](const Evaluation& e) { return *vendor_figure(e, "rate_deviation"); }, nullptr},
-  };
+    };
+    // The geometry a designer thinks in, and a stock list's vendor figures (vendor.cpp).
+    const std::vector<FigureDef>& vendor = vendor_figures();
+    t.insert(t.end(), vendor.begin(), vendor.end());
+    return t;
+  }();
   return table;
 }
 
@@ -141,10 +135,9 @@ double figure_error(const Evaluation& e, const std::string& name) {
 }
 
 std::array<double, 2> figure_interval(const Evaluation& e, const std::string& name) {
-  if (name == "A_w") return {tol_A_w(e).lo, tol_A_w(e).hi};
-  if (name == "A_xy") return {tol_A_xy(e).lo, tol_A_xy(e).hi};
-  if (name == "min_fJ") return {tol_min_fJ(e).lo, tol_min_fJ(e).hi};
-  const double v = figure(e, name);
+  const FigureDef& f = row(name);
+  if (f.interval) return f.interval(e);
+  const double v = f.value(e);
   return {v, v};
 }
 

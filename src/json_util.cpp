@@ -9,6 +9,8 @@
 
 namespace springopt {
 
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
 nlohmann::json whole_or_number(double x) {
   if (std::isfinite(x) && std::floor(x) == x && std::abs(x) < 9007199254740992.0)
     return static_cast<std::int64_t>(x);
@@ -49,6 +51,14 @@ const nlohmann::json& JsonObject::at(const char* key) const {
 }
 
 JsonObject JsonObject::object(const char* key) const { return JsonObject(at(key), where_, path_of(key)); }
+
+std::vector<JsonObject> JsonObject::objects(const char* key) const {
+  const nlohmann::json& a = at(key);
+  if (!a.is_array() || a.empty()) fail(key, "must be a non-empty array");
+  std::vector<JsonObject> out;
+  for (std::size_t i = 0; i < a.size(); ++i) out.emplace_back(a[i], where_, path_of(key) + "/" + std::to_string(i));
+  return out;
+}
 
 void JsonObject::fail(const char* key, const std::string& rule) const {
   const nlohmann::json v = j_.contains(key) ? j_.at(key) : nlohmann::json(nlohmann::json::value_t::discarded);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "springopt/json_util.hpp"
 #include "springopt/search.hpp"
 
 namespace springopt {
@@ -16,7 +17,6 @@ std::string shortest(double x) {
   return std::string(buf, res.ptr);
 }
 
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 // The rule of each check in the words of docs/MANUFACTURABILITY.md (the limit's symbol, not
 // its number, which differs from design to design).

@@ -7,17 +7,13 @@
 #include "springopt/digest.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/results.hpp"
+#include "springopt/paths.hpp"
 
 namespace springopt {
 namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-
-std::string folder_of(const std::string& file) {
-  const fs::path parent = fs::path(file).parent_path();
-  return parent.empty() ? std::string(".") : parent.string();
-}
 
 std::string absolute(const std::string& file) {
   std::error_code ec;
@@ -37,8 +33,7 @@ json input_digests(const Problem& p, const SearchSpec& s) {
   };
   add("materials", p.materials_source);
   if (!p.checks.tensile_catalog.empty()) {
-    const fs::path t(p.checks.tensile_catalog);
-    add("tensile_strength", t.is_absolute() ? t.string() : (fs::path(folder_of(p.file)) / t).string());
+    add("tensile_strength", resolve_path(folder_of(p.file), p.checks.tensile_catalog));
   }
   add(s.kind == SpaceKind::stock ? "stock_list" : "series", s.space_source);
   return inputs;

@@ -16,6 +16,7 @@
 #include "springopt/bounds.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/units.hpp"
+#include "springopt/paths.hpp"
 #include "stock_columns.hpp"
 
 namespace springopt {
@@ -534,8 +535,7 @@ StockListOptions parse_stock_options(const JsonObject& sp, const std::string& ba
   StockListOptions so;
   if (sp.has("columns")) {
     if (sp.at("columns").is_string()) {
-      const std::filesystem::path f(sp.string("columns"));
-      const std::string file = f.is_absolute() ? f.string() : (std::filesystem::path(base_dir) / f).string();
+      const std::string file = resolve_path(base_dir, sp.string("columns"));
       if (!std::filesystem::is_regular_file(file)) sp.fail("columns", "cannot open column-map file " + file);
       const nlohmann::json doc = read_json_file(file);
       const JsonObject m(doc, file, "");

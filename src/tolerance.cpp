@@ -7,6 +7,7 @@
 
 #include "springopt/json_util.hpp"
 #include "springopt/types.hpp"
+#include "springopt/paths.hpp"
 
 namespace springopt {
 namespace {
@@ -72,10 +73,7 @@ ToleranceTables load_tolerance_tables(const std::string& file) {
   {
     const JsonObject md = root.object("mean_diameter");
     t.d_w_columns = columns_of(md, 3);
-    const nlohmann::json& rows = md.at("rows");
-    if (!rows.is_array() || rows.empty()) md.fail("rows", "must be a non-empty array");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const JsonObject r(rows[i], file, md.path_of("rows") + "/" + std::to_string(i));
+    for (const JsonObject& r : md.objects("rows")) {
       const auto D = pair_of(r, "D");
       const JsonObject g = r.object("grade");
       ToleranceTables::DRow row{D[0], D[1], r.has("confirmed") && r.at("confirmed") == true, {}};
@@ -86,10 +84,7 @@ ToleranceTables load_tolerance_tables(const std::string& file) {
   {
     const JsonObject fl = root.object("free_length");
     t.l0_w_columns = columns_of(fl, 2);
-    const nlohmann::json& rows = fl.at("rows");
-    if (!rows.is_array() || rows.empty()) fl.fail("rows", "must be a non-empty array");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const JsonObject r(rows[i], file, fl.path_of("rows") + "/" + std::to_string(i));
+    for (const JsonObject& r : fl.objects("rows")) {
       const auto L = pair_of(r, "L0");
       t.l0_rows.push_back({L[0], L[1], numbers_of<2>(r, "grade2")});
     }
@@ -102,10 +97,7 @@ ToleranceTables load_tolerance_tables(const std::string& file) {
   t.rate_grade2 = root.object("rate").positive("grade2_relative");
   {
     const JsonObject wd = root.object("wire_diameter");
-    const nlohmann::json& rows = wd.at("rows");
-    if (!rows.is_array() || rows.empty()) wd.fail("rows", "must be a non-empty array");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const JsonObject r(rows[i], file, wd.path_of("rows") + "/" + std::to_string(i));
+    for (const JsonObject& r : wd.objects("rows")) {
       const auto d = pair_of(r, "d");
       t.wire_rows.push_back({d[0], d[1], r.positive("tol")});
     }
@@ -123,8 +115,7 @@ ToleranceSpec parse_tolerances(const nlohmann::json& j, const std::string& where
   s.method = o.choice("method", {"sensitivity", "corners"}, "sensitivity") == "corners" ? ToleranceMethod::corners
                                                                                        : ToleranceMethod::sensitivity;
   const std::string name = o.string("catalog", "../catalogs/tolerances-en15800.json");
-  const std::filesystem::path f(name);
-  const std::string file = f.is_absolute() ? name : (std::filesystem::path(base_dir) / f).string();
+  const std::string file = resolve_path(base_dir, name);
   if (!std::filesystem::is_regular_file(file)) o.fail("catalog", "cannot open tolerances catalogue " + file);
   s.tables = load_tolerance_tables(file);
   return s;
@@ -223,8 +214,7 @@ ToleranceResult tolerance_intervals(const Joint& j, const Limits& lim, const Spr
 
 namespace {
 nlohmann::json interval_json(const FigureInterval& f) {
-  auto n = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
-  return {{"lo", n(f.lo)}, {"hi", n(f.hi)}, {"error", f.error}};
+  return {{"lo", number_or_null(f.lo)}, {"hi", number_or_null(f.hi)}, {"error", f.error}};
 }
 FigureInterval interval_from(const nlohmann::json& j) {
   auto n = [](const nlohmann::json& v) { return v.is_null() ? kNaN : v.get<double>(); };

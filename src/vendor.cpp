@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "springopt/evaluate.hpp"
+#include "springopt/figures.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/types.hpp"
 
@@ -110,26 +111,42 @@ MakerOptions maker_options_for(const Design& d, const MakerOptions& problem) {
   return o;
 }
 
-std::optional<double> vendor_figure(const Evaluation& e, const std::string& name) {
-  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  const Design& d = e.design;
-  const VendorData* v = d.vendor.get();
-  const auto of = [&](const std::optional<double> VendorData::*field) { return v && (v->*field) ? *(v->*field) : nan; };
-  if (name == "OD") return 2.0 * (d.R + d.r);
-  if (name == "ID") return 2.0 * (d.R - d.r);
-  if (name == "D") return 2.0 * d.R;
-  if (name == "d") return 2.0 * d.r;
-  if (name == "L0") return e.spring.H0;
-  if (name == "price") return of(&VendorData::price);
-  if (name == "stock") return of(&VendorData::stock);
-  if (name == "rate_published") return of(&VendorData::rate);
-  if (name == "rate_model") return e.spring.G > 0.0 ? model_axial_rate(d, e.spring.G) : nan;
-  if (name == "rate_deviation") {
-    for (const CheckResult& c : e.vendor_checks)
-      if (c.name == "published_rate") return c.value;
-    return nan;
-  }
-  return std::nullopt;
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A datum of the part's stock-list row; NaN for a design without one.
+template <const std::optional<double> VendorData::*field>
+double datum(const Evaluation& e) {
+  const VendorData* v = e.design.vendor.get();
+  return v && (v->*field) ? *(v->*field) : kNaN;
+}
+
+double exact(const Evaluation&) { return 0.0; }
+
+}  // namespace
+
+const std::vector<FigureDef>& vendor_figures() {
+  static const std::vector<FigureDef> rows = {
+      {"OD", "m", "outside diameter 2R + 2r", [](const Evaluation& e) { return 2.0 * (e.design.R + e.design.r); }, exact},
+      {"ID", "m", "inside diameter 2R - 2r", [](const Evaluation& e) { return 2.0 * (e.design.R - e.design.r); }, exact},
+      {"D", "m", "mean coil diameter 2R", [](const Evaluation& e) { return 2.0 * e.design.R; }, exact},
+      {"d", "m", "wire diameter 2r", [](const Evaluation& e) { return 2.0 * e.design.r; }, exact},
+      {"L0", "m", "free length (the spring's H0)", [](const Evaluation& e) { return e.spring.H0; }, exact},
+      {"price", "currency", "the stock list's price of the part (NaN without one)", datum<&VendorData::price>, exact},
+      {"stock", "1", "the stock list's units in stock (NaN without)", datum<&VendorData::stock>, exact},
+      {"rate_published", "N/m", "the stock list's published rate (NaN without)", datum<&VendorData::rate>, exact},
+      {"rate_model", "N/m", "axial rate G d^4 / (8 D^3 n) of the straight spring",
+       [](const Evaluation& e) { return e.spring.G > 0.0 ? model_axial_rate(e.design, e.spring.G) : kNaN; }, exact},
+      {"rate_deviation", "1", "|rate_published / rate_model - 1| (NaN without a published rate)",
+       [](const Evaluation& e) {
+         for (const CheckResult& c : e.vendor_checks)
+           if (c.name == "published_rate") return c.value;
+         return kNaN;
+       },
+       nullptr},
+  };
+  return rows;
 }
 
 nlohmann::json to_json(const VendorData& v) {

@@ -118,7 +118,7 @@ SearchSpec spec_without(json doc, const std::string& pointer) {
 RunOptions quiet(int threads = 2) {
   RunOptions o;
   o.threads = threads;
-  o.progress = false;
+  o.progress = {};  // no progress calls
   return o;
 }
 
@@ -460,14 +460,14 @@ TEST(EvaluateDesigns, IdenticalForOneTwoAndThreeThreads) {
   s.r = {0.0015};
   const std::vector<Design> designs = expand(s);
   ASSERT_EQ(designs.size(), 8u);
-  const std::vector<Evaluation> one = evaluate_designs(p, designs, 1, false);
+  const std::vector<Evaluation> one = evaluate_designs(p, designs, 1);
   ASSERT_EQ(one.size(), designs.size());
   for (std::size_t i = 0; i < designs.size(); ++i) {
     EXPECT_EQ(to_json(one[i].design), to_json(designs[i])) << "results are in input order";
     EXPECT_GT(one[i].workspace.A_w, 0.0) << "design " << i;
   }
   for (int threads : {2, 3}) {
-    const std::vector<Evaluation> other = evaluate_designs(p, designs, threads, false);
+    const std::vector<Evaluation> other = evaluate_designs(p, designs, threads);
     ASSERT_EQ(other.size(), one.size());
     for (std::size_t i = 0; i < one.size(); ++i)
       expect_identical(one[i], other[i], std::to_string(threads) + " threads, design " + std::to_string(i));
@@ -478,10 +478,10 @@ TEST(EvaluateDesigns, ValidatesEveryDesignBeforeAnyWork) {
   const Problem p = problem_of(coarse_doc());
   const std::vector<Design> designs = {Design{10, 4, 0.015, 0.0015, std::nullopt, ""},
                                        Design{10, 4, 0.015, 0.02, std::nullopt, "P-2"}};
-  EXPECT_THROW_MSG(evaluate_designs(p, designs, 2, false),
+  EXPECT_THROW_MSG(evaluate_designs(p, designs, 2),
                    "design 1 (part P-2): r=0.02: must be < R = 0.015 (the wire radius must be below the mean coil "
                    "radius)");
-  EXPECT_TRUE(evaluate_designs(p, {}, 2, false).empty());
+  EXPECT_TRUE(evaluate_designs(p, {}, 2).empty());
 }
 
 // ---- Constraints and the Pareto front -------------------------------------------------------

@@ -20,6 +20,9 @@ struct FigureDef {
   /// Absolute error estimate of value (≥ 0), or nullptr when the figure has none: it
   /// then cannot be used in an error-estimate tie or an ε-dominance test.
   double (*error)(const Evaluation&);
+  /// The figure's manufacturing-tolerance interval {lo, hi} (docs/TOLERANCES.md), or nullptr
+  /// for a figure without one (figure_interval then gives {value, value}).
+  std::array<double, 2> (*interval)(const Evaluation&) = nullptr;
 };
 
 /// All figures, in a fixed order.

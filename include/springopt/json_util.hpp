@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +31,9 @@ class JsonObject {
 
   /// Sub-object (required).
   JsonObject object(const char* key) const;
+  /// The objects of a required non-empty array, each at PATH/KEY/i (fails "must be a
+  /// non-empty array" otherwise, and names the element that is not an object).
+  std::vector<JsonObject> objects(const char* key) const;
 
   double number(const char* key) const;                       ///< required, finite
   double number(const char* key, double fallback) const;      ///< optional
@@ -56,6 +60,8 @@ class JsonObject {
 /// x as JSON: an integer when x is a whole number of magnitude below 2⁵³ (so whole coil
 /// counts print as 10, not 10.0, as they did when n was an int), the number otherwise.
 nlohmann::json whole_or_number(double x);
+/// x as a JSON number when finite, else null (NaN, ±inf: "undefined" in the results).
+nlohmann::json number_or_null(double x);
 
 /// "WHERE: PATH: value V: RULE" — the one format of every input error.
 std::string input_error_message(const std::string& where, const std::string& path,

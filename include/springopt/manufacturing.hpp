@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <limits>
 #include <optional>
 #include <string>
@@ -143,7 +144,27 @@ struct WireStress {
   double alpha = 0.0;        ///< [rad]
   Vec3 moments = Vec3::Zero();  ///< (M_rad, M_ax, M_tan) at the maximum [N·m]
 };
-/// At `pose` with the spring end at `end` = O2 loaded by f (PoseMechanics::f).
+/// The work arrays of the wire-stress search (per-coil laws and grid maxima, the α grid of a
+/// partial coil), reused from call to call so that no sample allocates. Owned by the caller,
+/// one per thread (Pinocchio's Model/Data split: the signature shows what a call uses). It
+/// holds no result: every call gives the same with a fresh scratch.
+class WireStressScratch {
+ public:
+  WireStressScratch();
+  ~WireStressScratch();
+  WireStressScratch(WireStressScratch&&) noexcept;
+  WireStressScratch& operator=(WireStressScratch&&) noexcept;
+  struct Data;  ///< src/wire_stress.cpp
+  Data& data() { return *d_; }
+
+ private:
+  std::unique_ptr<Data> d_;
+};
+
+/// At `pose` with the spring end at `end` = O2 loaded by f (PoseMechanics::f), with the
+/// caller's scratch.
+WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const Vec3& f, WireStressScratch& scratch);
+/// The same with a scratch of its own (allocates per call).
 WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const Vec3& f);
 /// Reference path for tests: the same maximum from internal_moments() alone on an
 /// `alpha_points` grid per coil, each coil's best point refined by golden-section.
@@ -171,10 +192,13 @@ struct WorkspaceLoads {
   WireStress max_stress;            ///< largest model stress (uncorrected)
   Pose max_stress_pose{kNaN, kNaN};
 };
-/// Adds one feasible sample.
+/// Adds one feasible sample, searching the wire stress with the caller's scratch.
+void accumulate(WorkspaceLoads* loads, const Spring& s, const PoseMechanics& pm, WireStressScratch& scratch);
+/// The same with a scratch of its own (allocates per call).
 void accumulate(WorkspaceLoads* loads, const Spring& s, const PoseMechanics& pm);
 /// An observer for analyse_workspace() that accumulates into *loads (which must outlive it;
-/// the spring is copied).
+/// the spring is copied; the observer owns one scratch, shared by its copies, which must
+/// therefore not be called from two threads at once).
 FeasibleObserver make_loads_observer(const Spring& s, WorkspaceLoads* loads);
 nlohmann::json to_json(const WorkspaceLoads& w);
 

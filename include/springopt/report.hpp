@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "springopt/parallel.hpp"
 #include "springopt/problem.hpp"
 
 namespace springopt {
@@ -25,7 +26,9 @@ struct ReportOptions {
   int map_ntheta = 148;           ///< θ cells of the workspace maps (nodes: ntheta + 1)
   double tension_theta = -0.628;  ///< θ of the cable-tension plot [rad] (paper: −36°)
   int tension_samples = 601;      ///< y samples of the cable-tension plot
-  bool progress = false;          ///< progress of the workspace maps on stderr
+  /// Progress of each workspace map (task "workspace map of design #K (role)", one item a
+  /// θ-chunk; parallel.hpp). Empty: none. The library never prints; the CLI draws it.
+  ProgressFn progress;
   int threads = 0;                ///< threads for the maps; 0 = all cores
   std::string gnuplot = "gnuplot";  ///< the program run for every figure
   std::string results_file;       ///< shown in the HTML ("" if unknown)

@@ -15,6 +15,7 @@
 #include "springopt/catalogue.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/figures.hpp"
+#include "springopt/parallel.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/selection.hpp"
 
@@ -127,7 +128,10 @@ SearchSpec parse_search(const Problem& p);
 
 struct RunOptions {
   int threads = 0;        ///< overrides the spec when > 0; 0 = spec, then all cores
-  bool progress = false;  ///< progress bar on stderr
+  /// Progress of the evaluations (task "designs"; parallel.hpp): of the enumeration, of each
+  /// stage, of NLopt's snapping; none for NSGA-II's batches. Empty: none. The library never
+  /// prints; the CLI draws it.
+  ProgressFn progress;
   int shard_index = 0;    ///< evaluate only designs with index % shard_count == shard_index
   int shard_count = 1;
   /// results_json: write every design in full detail (no compact rows; docs/RESULTS-FORMAT.md).
@@ -142,19 +146,16 @@ struct RunOptions {
   bool valid(std::string* why = nullptr) const;
 };
 
-/// Thrown by run_search (and evaluate_designs) when RunOptions::cancel returned true.
-struct Cancelled : std::runtime_error {
-  Cancelled() : std::runtime_error("cancelled") {}
-};
+// Cancelled (thrown by run_search and evaluate_designs when RunOptions::cancel returned
+// true): springopt/parallel.hpp.
 
-/// Evaluates the designs in parallel. The result is in input order and identical for any
-/// thread count (each evaluation is a pure function). An exception in any evaluation
-/// stops the others and is rethrown.
-std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Design>& designs,
-                                         int threads, bool progress);
-/// The same with a cancel hook (RunOptions::cancel; empty: never cancelled).
-std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Design>& designs,
-                                         int threads, bool progress, const std::function<bool()>& cancel);
+/// Evaluates the designs in parallel (parallel_for; threads: 0 = all cores), after checking
+/// every design fits the problem (InputError naming the first that does not). The result is
+/// in input order and identical for any thread count (each evaluation is a pure function).
+/// An exception in any evaluation stops the others and is rethrown. `progress` gets task
+/// "designs"; `cancel` as RunOptions::cancel (empty: never cancelled).
+std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Design>& designs, int threads,
+                                         const ProgressFn& progress = {}, const std::function<bool()>& cancel = {});
 
 struct StageOutcome {
   std::string name;

@@ -46,12 +46,13 @@ std::vector<CheckResult> vendor_checks(const Design& d, const Spring& s, const M
 /// (closed_ground or closed) and total coils (end_coils = n_total − n) where it gives them.
 MakerOptions maker_options_for(const Design& d, const MakerOptions& problem);
 
-struct Evaluation;
-/// The geometry and vendor figures, SI: OD = 2R + 2r, ID = 2R − 2r, D = 2R, d = 2r [m],
-/// L0 = the spring's free height [m], price (the list's currency), stock [units],
+struct FigureDef;
+/// The geometry and vendor figures, rows of the figure table (figures.hpp) defined here
+/// beside the data they read, in this order, SI: OD = 2R + 2r, ID = 2R − 2r, D = 2R, d = 2r
+/// [m], L0 = the spring's free height [m], price (the list's currency), stock [units],
 /// rate_published and rate_model = G d⁴/(8 D³ n) [N/m], rate_deviation = |published/model − 1|.
 /// NaN where the design lacks the datum (the price of a series design), so that such a
-/// design fails every constraint on it. nullopt for a name that is none of these.
-std::optional<double> vendor_figure(const Evaluation& e, const std::string& name);
+/// design fails every constraint on it.
+const std::vector<FigureDef>& vendor_figures();
 
 }  // namespace springopt

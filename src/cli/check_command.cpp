@@ -5,15 +5,15 @@
 #include <vector>
 
 #include "args.hpp"
+#include "commands.hpp"
+#include "progress.hpp"
 #include "springopt/expect.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/run_record.hpp"
 
 namespace springopt::cli {
-namespace {
-
-const char* kCheckHelp =
+const char* const kCheckHelp =
     "usage: springopt check (PROBLEM.json | RESULTS.json) [--expect TEXT]... [--no-file-expectations]\n"
     "                       [--junit FILE.xml] [--out RESULTS.json] [--threads N] [--quiet]\n"
     "\n"
@@ -34,11 +34,7 @@ const char* kCheckHelp =
     "Exit codes: 0 every expectation holds (known disagreements fail as documented),\n"
     "1 an expectation fails (or a known disagreement unexpectedly holds), 2 bad input.\n";
 
-}  // namespace
-
 int run_check(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::fputs(kCheckHelp, stdout), 0;
   // --expect may be repeated: take them out before the strict parser sees the rest.
   std::vector<std::string> texts;
   std::vector<char*> rest = {argv[0], argv[1]};
@@ -86,7 +82,7 @@ int run_check(int argc, char** argv) {
   if (!is_results) {  // all input is validated; now the work
     RunOptions ro;
     ro.threads = a.integer("threads", 1, 1024).value_or(0);
-    ro.progress = !a.flag("quiet");
+    ro.progress = stderr_progress(a.flag("quiet"));
     run.out = run_search(run.problem, run.spec, ro);
     const auto ref = report_reference(run.problem, run.spec, &run.out);
     if (a.value("out")) results = results_json(run.problem, run.spec, run.out, ref, ro);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "args.hpp"
+#include "progress.hpp"
 #include "springopt/datasheet.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/json_util.hpp"
@@ -18,20 +19,11 @@
 
 namespace springopt::cli {
 
-int run_report(int argc, char** argv);  // src/cli/report_command.cpp
-int run_check(int argc, char** argv);   // src/cli/check_command.cpp
-
 namespace {
 
 // More shards than this would give most of them nothing to do: the largest catalogue a
 // stock list holds in a second is ~1e5 rows.
 constexpr long long kMaxShards = 100000;
-
-bool wants_help(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return true;
-  return false;
-}
 
 // Fails before any work if --out cannot be written (issue: a 1764-design run was lost).
 const Args& checked_out(const Args& a) {
@@ -112,7 +104,6 @@ const char* kEvaluateHelp =
     "  --out FILE   write the JSON there (atomically) instead of stdout\n";
 
 int run_evaluate(int argc, char** argv) {
-  if (wants_help(argc, argv)) return std::fputs(kEvaluateHelp, stdout), 0;
   const Args a = checked_out(parse_args(argc, argv, 2, {"design", "out", "part"}, {}));
   const Subject sub = a.value("part") ? part_arg(a, "evaluate") : subject_arg(a, "evaluate");
   const Problem& p = sub.problem;
@@ -136,7 +127,6 @@ const char* kPoseHelp =
     "Cartesian stiffness KJ (3x2, rows Fx, Fy, Mz) and fJ, and feasibility with its reason.\n";
 
 int run_pose(int argc, char** argv) {
-  if (wants_help(argc, argv)) return std::fputs(kPoseHelp, stdout), 0;
   const Args a = checked_out(parse_args(argc, argv, 2, {"design", "out", "y", "theta"}, {}));
   const Subject sub = subject_arg(a, "pose");
   const Problem& p = sub.problem;
@@ -165,7 +155,6 @@ const char* kMapHelp =
     "  --ntheta M   theta cells (default 74, 1..4096)\n";
 
 int run_map(int argc, char** argv) {
-  if (wants_help(argc, argv)) return std::fputs(kMapHelp, stdout), 0;
   const Args a = checked_out(parse_args(argc, argv, 2, {"design", "out", "ny", "ntheta"}, {}));
   const Subject sub = subject_arg(a, "map");
   const Problem& p = sub.problem;
@@ -201,17 +190,16 @@ const char* kOptimiseHelp =
     "  --full-detail every design in full detail (default: full detail for the front, the\n"
     "                optimal set, the selected, runner-up and reference designs, a compact row\n"
     "                for the others; docs/RESULTS-FORMAT.md)\n"
-    "  --quiet       no progress bar\n";
+    "  --quiet       no progress on stderr (a bar on a terminal, else a line per 10 %)\n";
 
 int run_optimise(int argc, char** argv) {
-  if (wants_help(argc, argv)) return std::fputs(kOptimiseHelp, stdout), 0;
   const Args a = checked_out(parse_args(argc, argv, 2, {"out", "threads", "shard"}, {"quiet", "full-detail"}));
   const Problem p = problem_arg(a, "optimise");
   if (!p.raw.contains("search")) throw InputError(p.file + ": /search: value (missing): optimise needs a search section");
   const SearchSpec spec = parse_search(p);
   RunOptions ro;
   ro.threads = a.integer("threads", 1, 1024).value_or(0);
-  ro.progress = !a.flag("quiet");
+  ro.progress = stderr_progress(a.flag("quiet"));
   ro.full_detail = a.flag("full-detail");
   if (auto sh = a.value("shard")) {
     const auto slash = sh->find('/');
@@ -247,7 +235,6 @@ const char* kMergeHelp =
     "kept as a compact row: run the shards with --full-detail then (docs/PERFORMANCE.md).\n";
 
 int run_merge(int argc, char** argv) {
-  if (wants_help(argc, argv)) return std::fputs(kMergeHelp, stdout), 0;
   const Args a = checked_out(parse_args(argc, argv, 2, {"out"}, {}));
   if (a.positional.empty()) throw InputError("merge needs the partial result files (see springopt merge --help)");
   if (!a.value("out")) throw InputError("merge needs --out RESULTS.json");
@@ -266,14 +253,14 @@ int run_merge(int argc, char** argv) {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      {"evaluate", run_evaluate},
-      {"pose", run_pose},
-      {"map", run_map},
-      {"optimise", run_optimise},
-      {"optimize", run_optimise},
-      {"report", run_report},
-      {"merge", run_merge},
-      {"check", run_check},
+      {"evaluate", run_evaluate, kEvaluateHelp},
+      {"pose", run_pose, kPoseHelp},
+      {"map", run_map, kMapHelp},
+      {"optimise", run_optimise, kOptimiseHelp},
+      {"optimize", run_optimise, kOptimiseHelp},
+      {"report", run_report, kReportHelp},
+      {"merge", run_merge, kMergeHelp},
+      {"check", run_check, kCheckHelp},
   };
   return all;
 }

@@ -7,7 +7,14 @@ namespace springopt::cli {
 struct Command {
   const char* name;
   int (*run)(int argc, char** argv);  ///< argv[1] is the command name
+  const char* help;                   ///< `springopt NAME --help` (or -h after the name) prints it
 };
+
+// Commands in files of their own (the others are in commands.cpp).
+int run_report(int argc, char** argv);  ///< report_command.cpp
+extern const char* const kReportHelp;
+int run_check(int argc, char** argv);   ///< check_command.cpp
+extern const char* const kCheckHelp;
 
 /// Every subcommand of the tool.
 const std::vector<Command>& commands();

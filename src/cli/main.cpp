@@ -28,6 +28,13 @@ const char* kUsage =
     "problem's own design is used. SI units throughout. JSON goes to stdout unless --out.\n"
     "Run 'springopt COMMAND --help' for the options of a command.\n";
 
+// --help or -h anywhere after the command name.
+bool wants_help(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,7 +51,7 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   try {
     for (const Command& c : commands())
-      if (cmd == c.name) return c.run(argc, argv);
+      if (cmd == c.name) return wants_help(argc, argv) ? (std::fputs(c.help, stdout), 0) : c.run(argc, argv);
     throw springopt::InputError("unknown command \"" + cmd +
                                 "\" (commands: evaluate, pose, map, optimise, report, merge, check; see springopt --help)");
   } catch (const springopt::InputError& e) {

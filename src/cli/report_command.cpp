@@ -5,9 +5,9 @@
 #include <iostream>
 #include <string>
 
-#include <unistd.h>
-
 #include "args.hpp"
+#include "commands.hpp"
+#include "progress.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/output_file.hpp"
 #include "springopt/report.hpp"
@@ -17,9 +17,7 @@
 
 namespace springopt::cli {
 
-namespace {
-
-const char* kReportHelp =
+const char* const kReportHelp =
     "usage: springopt report RESULTS.json --out DIR [--problem PROBLEM.json] [--map-grid NYxNTHETA]\n"
     "                        [--tension-theta RAD] [--threads N] [--quiet]\n"
     "\n"
@@ -36,7 +34,9 @@ const char* kReportHelp =
     "  --map-grid NYxNT   cells of the workspace maps in y and theta (default 120x148)\n"
     "  --tension-theta T  theta of the cable-tension plot [rad] (default -0.628, i.e. -36 degrees)\n"
     "  --threads N        threads for the workspace maps (default: all cores)\n"
-    "  --quiet            no progress on stderr (shown only when stderr is a terminal)\n";
+    "  --quiet            no progress on stderr (a bar on a terminal, else a line per 10 %)\n";
+
+namespace {
 
 void parse_grid(const std::string& text, ReportOptions* o) {
   const auto x = text.find_first_of("xX");
@@ -51,8 +51,6 @@ void parse_grid(const std::string& text, ReportOptions* o) {
 }  // namespace
 
 int run_report(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::fputs(kReportHelp, stdout), 0;
   const Args a = parse_args(argc, argv, 2, {"out", "problem", "map-grid", "tension-theta", "threads"}, {"quiet"});
   if (a.positional.size() != 1) throw InputError("expected exactly one RESULTS.json argument (see springopt report --help)");
   const auto out = a.value("out");
@@ -62,7 +60,7 @@ int run_report(int argc, char** argv) {
   if (auto g = a.value("map-grid")) parse_grid(*g, &o);
   if (auto t = a.number("tension-theta")) o.tension_theta = *t;
   o.threads = a.integer("threads", 1, 1024).value_or(0);
-  o.progress = !a.flag("quiet") && ::isatty(STDERR_FILENO);
+  o.progress = stderr_progress(a.flag("quiet"));
   o.results_file = a.positional[0];
 
   const std::string gnuplot = find_program("gnuplot");

@@ -1,19 +1,16 @@
 // The report's design figures (figures.hpp): the selected (or reference) design
 // re-evaluated in the problem over a grid of the workspace.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <map>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "figures.hpp"
 #include "style.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/joint.hpp"
+#include "springopt/parallel.hpp"
 #include "springopt/results.hpp"
 #include "springopt/workspace.hpp"
 
@@ -22,8 +19,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// workspace_map over the problem's domain in θ-chunks (for threads and progress).
-std::vector<MapRow> chunked_map(const Problem& p, const Spring& s, int ny, int nt, int threads, bool progress,
+/// workspace_map over the problem's domain in θ-chunks (for threads and progress: task
+/// "workspace map of <what>", one item a chunk).
+std::vector<MapRow> chunked_map(const Problem& p, const Spring& s, int ny, int nt, int threads, const ProgressFn& progress,
                                 const std::string& what) {
   const Limits& lim = p.limits;
   auto theta_at = [&](int i) { return lim.theta_min + (lim.theta_max - lim.theta_min) * i / nt; };
@@ -32,44 +30,18 @@ std::vector<MapRow> chunked_map(const Problem& p, const Spring& s, int ny, int n
   for (int c0 = 0; c0 < nt; c0 += per) chunks.emplace_back(c0, std::min(nt, c0 + per));
   const std::size_t col = static_cast<std::size_t>(ny + 1);
   std::vector<MapRow> out(col * static_cast<std::size_t>(nt + 1));
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex mu;
-  std::exception_ptr error;
-  auto worker = [&]() {
-    for (;;) {
-      const std::size_t k = next++;
-      if (k >= chunks.size()) return;
-      try {
-        const auto [c0, c1] = chunks[k];
-        Limits lc = lim;
-        lc.theta_min = theta_at(c0);
-        lc.theta_max = theta_at(c1);
-        const std::vector<MapRow> part = workspace_map(p.joint, s, lc, p.model.spring, ny, c1 - c0);
-        const int keep = c1 == nt ? c1 - c0 + 1 : c1 - c0;
-        std::copy(part.begin(), part.begin() + static_cast<std::ptrdiff_t>(col * keep), out.begin() + static_cast<std::ptrdiff_t>(col * c0));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        next = chunks.size();
-        return;
-      }
-      const std::size_t n = ++done;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(mu);
-        std::fprintf(stderr, "\rspringopt report: workspace map of %s: %3d%% (%zu/%zu theta chunks)", what.c_str(),
-                     static_cast<int>(100.0 * n / chunks.size()), n, chunks.size());
-        std::fflush(stderr);
-      }
-    }
-  };
-  int nthreads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  nthreads = std::min<int>(nthreads, static_cast<int>(chunks.size()));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < nthreads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (progress) std::fputs("\n", stderr);
-  if (error) std::rethrow_exception(error);
+  std::function<void(std::size_t, std::size_t)> tick;
+  const std::string task = "workspace map of " + what;
+  if (progress) tick = [&](std::size_t done, std::size_t total) { progress(task, done, total); };
+  parallel_for(chunks.size(), threads, [&](std::size_t k) {
+    const auto [c0, c1] = chunks[k];
+    Limits lc = lim;
+    lc.theta_min = theta_at(c0);
+    lc.theta_max = theta_at(c1);
+    const std::vector<MapRow> part = workspace_map(p.joint, s, lc, p.model.spring, ny, c1 - c0);
+    const int keep = c1 == nt ? c1 - c0 + 1 : c1 - c0;
+    std::copy(part.begin(), part.begin() + static_cast<std::ptrdiff_t>(col * keep), out.begin() + static_cast<std::ptrdiff_t>(col * c0));
+  }, tick);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "springopt/input_error.hpp"
+#include "springopt/paths.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/report.hpp"
 
@@ -160,16 +161,16 @@ ReportProblem report_problem(const json& results, const std::optional<std::strin
                        "omitted. Pass --problem PROBLEM.json.");
     return rp;
   }
-  const std::string base = fs::path(file).parent_path().string();
+  const std::string base = folder_of(file);
   const std::string where = (file.empty() ? std::string("<results>") : file) + " (the problem recorded in the results)";
   try {
-    Problem p = parse_problem(doc, where, base.empty() ? "." : base);
+    Problem p = parse_problem(doc, where, base);
     p.file = file.empty() ? where : file;
     rp.problem = std::move(p);
     rp.source = where;
   } catch (const InputError& e) {
     rp.notes.push_back(std::string("Cannot re-create the problem recorded in the results (catalogue paths are resolved against "
-                                   "the folder of /problem/file, \"") + (base.empty() ? "." : base) +
+                                   "the folder of /problem/file, \"") + base +
                        "\", from the current directory): " + e.what() +
                        ". The figures of the selected design are omitted; run the report from the folder the "
                        "optimisation ran in, or pass --problem PROBLEM.json.");

@@ -16,15 +16,29 @@ namespace springopt::search_detail {
 /// Admissible = no reason to be out (reasons.hpp: one definition for both).
 bool admissible(const SearchSpec& s, const Evaluation& e);
 
-/// The number of threads for `work` items: `requested` (0 = all cores), at least 1 and
-/// at most max(work, 1).
-int thread_count(int requested, std::size_t work);
+/// The archive of evaluations that every strategy adds to (pagmo's population, shared):
+/// out->evaluations holds each design once, in the order first asked for; the design-key
+/// index finds a design among them. It evaluates with the run's threads, progress (task
+/// "designs") and cancel hook.
+class Archive {
+ public:
+  Archive(const Problem& p, const RunOptions& o, int threads, SearchOutcome* out)
+      : p_(p), o_(o), threads_(threads), out_(out) {}
+  /// Evaluates the designs not yet in the archive (in parallel; all validated first) and
+  /// appends them; returns the indices of all of `designs` in out->evaluations. `progress`
+  /// false: no progress calls (NSGA-II's many small batches).
+  std::vector<std::size_t> add(const std::vector<Design>& designs, bool progress = true);
+  const Problem& problem() const { return p_; }
+  const RunOptions& options() const { return o_; }
+  SearchOutcome& outcome() { return *out_; }
 
-/// Adds the designs not yet evaluated to out->evaluations (seen: design key → index);
-/// returns the indices of all of `designs` in out->evaluations.
-std::vector<std::size_t> add_designs(const Problem& p, const std::vector<Design>& designs, int threads,
-                                     bool progress, SearchOutcome* out, std::map<std::string, std::size_t>* seen,
-                                     const std::function<bool()>& cancel = {});
+ private:
+  const Problem& p_;
+  const RunOptions& o_;
+  int threads_;
+  SearchOutcome* out_;
+  std::map<std::string, std::size_t> index_;  ///< design_key → index in out_->evaluations
+};
 
 /// The selection of one stage over the admissible designs among `members` (indices into
 /// out.evaluations); an empty selection with an explanation when none is admissible.
@@ -34,10 +48,18 @@ StageOutcome make_stage(const SearchSpec& s, const SearchOutcome& out, const std
 /// Throws InputError "<where>: unknown NLopt algorithm" unless `name` is one NLopt has.
 void check_nlopt_algorithm(const std::string& name, const std::string& where);
 
+// ---- Strategies: each proposes designs, adds them to the archive and returns the
+// candidates of the final selection (indices into the archive's evaluations), recording
+// its stages in the outcome. A new strategy is one more function here (docs/ARCHITECTURE.md).
+
+/// Every design of the space (product series or stock list), this shard's share only.
+std::vector<std::size_t> run_enumerate(const SearchSpec& s, Archive& a);
+/// The paper's staged search: each stage varies some parameters over the series and takes
+/// the others from the previous stage's selection (docs/SEARCH.md, "Staged").
+std::vector<std::size_t> run_staged(const SearchSpec& s, Archive& a);
 /// The continuous search (docs/SEARCH.md, "NLopt"): per material a global then a local
-/// phase, then the snapped catalogue neighbours are evaluated through add_designs; their
-/// indices are appended to *candidates and each material's record to out->nlopt.
-void run_nlopt(const Problem& p, const SearchSpec& s, const RunOptions& o, SearchOutcome* out,
-               std::map<std::string, std::size_t>* seen, std::vector<std::size_t>* candidates);
+/// phase, then the snapped catalogue neighbours are evaluated exactly; each material's
+/// record goes to outcome().nlopt.
+std::vector<std::size_t> run_nlopt(const SearchSpec& s, Archive& a);
 
 }  // namespace springopt::search_detail

@@ -175,9 +175,10 @@ std::vector<double> bracket(std::vector<double> values, double x) {
 
 void check_nlopt_algorithm(const std::string& name, const std::string& where) { algorithm_by_name(name, where); }
 
-void run_nlopt(const Problem& p, const SearchSpec& s, const RunOptions& o, SearchOutcome* out,
-               std::map<std::string, std::size_t>* seen, std::vector<std::size_t>* candidates) {
+std::vector<std::size_t> run_nlopt(const SearchSpec& s, Archive& a) {
+  const Problem& p = a.problem();
   const ContinuousSpace& cs = s.continuous;
+  std::vector<std::size_t> candidates;
   for (int material : cs.materials) {
     ContinuousModel model{p, s, material};
     NloptOutcome no;
@@ -231,10 +232,11 @@ void run_nlopt(const Problem& p, const SearchSpec& s, const RunOptions& o, Searc
           d.r = r;
           if (r < R) snap.push_back(d);
         }
-    no.snapped = add_designs(p, snap, o.threads > 0 ? o.threads : s.threads, o.progress, out, seen, o.cancel);
-    candidates->insert(candidates->end(), no.snapped.begin(), no.snapped.end());
-    out->nlopt.push_back(no);
+    no.snapped = a.add(snap);
+    candidates.insert(candidates.end(), no.snapped.begin(), no.snapped.end());
+    a.outcome().nlopt.push_back(no);
   }
+  return candidates;
 }
 
 }  // namespace springopt::search_detail

@@ -10,19 +10,13 @@
 #include "springopt/json_util.hpp"
 #include "springopt/nsga2_search.hpp"
 #include "springopt/reasons.hpp"
+#include "springopt/paths.hpp"
 
 namespace springopt {
 namespace {
 
 std::string base_dir_of(const Problem& p) {
-  if (p.file.empty() || p.file == "<memory>") return ".";
-  const std::filesystem::path parent = std::filesystem::path(p.file).parent_path();
-  return parent.empty() ? "." : parent.string();
-}
-
-std::string resolve(const std::string& base, const std::string& file) {
-  const std::filesystem::path f(file);
-  return f.is_absolute() ? file : (std::filesystem::path(base) / f).string();
+  return p.file.empty() || p.file == "<memory>" ? "." : folder_of(p.file);
 }
 
 void check_figure(const JsonObject& o, const char* key, const std::string& name) {
@@ -37,7 +31,7 @@ Series parse_series_ref(const JsonObject& o, const char* key, const std::string&
                         std::string* source) {
   const nlohmann::json& v = o.at(key);
   if (v.is_string()) {
-    *source = resolve(base, v.get<std::string>());
+    *source = resolve_path(base, v.get<std::string>());
     try {
       return load_series(*source);
     } catch (const InputError& e) {
@@ -106,7 +100,7 @@ SearchSpec parse_search(const Problem& p) {
   } else if (kind == "stock") {
     sp.allow_only({"kind", "file", "columns", "delimiter", "decimal", "max_errors", "rate_tolerance"});
     s.kind = SpaceKind::stock;
-    s.space_source = resolve(base, sp.string("file"));
+    s.space_source = resolve_path(base, sp.string("file"));
     if (!std::filesystem::is_regular_file(s.space_source))
       sp.fail("file", "cannot open stock list " + s.space_source);
     StockListOptions options = parse_stock_options(sp, base);

@@ -1,0 +1,83 @@
+// The extremes of a workspace's feasible samples that the maker's checks need
+// (manufacturing.hpp, WorkspaceLoads): lengths, the largest compression, the largest wire stress.
+#include <cmath>
+
+#include "manufacturing_detail.hpp"
+#include "springopt/json_util.hpp"
+
+namespace springopt {
+namespace {
+
+using namespace manufacturing_detail;
+
+// Below this |θ| the arc length is its Taylor form y (1 + θ²/6) (as in spring.cpp).
+constexpr double kStraightTheta = 1e-8;
+
+nlohmann::json pose_json(Pose p) {
+  return {{"y", number_or_null(p.y)}, {"theta", number_or_null(p.theta)}};
+}
+
+}  // namespace
+
+double centre_line_length(Pose pose) {
+  const double t = pose.theta;
+  if (std::abs(t) < kStraightTheta) return pose.y * (1.0 + t * t / 6.0);
+  return pose.y * t / std::sin(t);
+}
+
+double inner_side_length(Pose pose, double R) { return centre_line_length(pose) - R * std::abs(pose.theta); }
+
+void accumulate(WorkspaceLoads* w, const Spring& s, const PoseMechanics& pm, WireStressScratch& scratch) {
+  const Pose p = pm.kin.pose;
+  const bool first = w->samples == 0;
+  ++w->samples;
+  const double axial = centre_line_length(p), inner = inner_side_length(p, s.R), force = -pm.f(0);
+  if (first || axial < w->min_axial_length) w->min_axial_length = axial, w->min_axial_length_pose = p;
+  if (first || axial > w->max_axial_length) w->max_axial_length = axial, w->max_axial_length_pose = p;
+  if (first || inner < w->min_inner_length) w->min_inner_length = inner, w->min_inner_length_pose = p;
+  if (first || force > w->max_axial_force) w->max_axial_force = force, w->max_axial_force_pose = p;
+  // Only coils that can beat the maximum so far are searched.
+  const double d = 2.0 * s.r;
+  const double unit = 16.0 / (kPi * d * d * d);
+  const double ratio = w->max_stress.tau_eq / unit;
+  const double floor_g = first ? -1.0 : ratio * ratio;
+  const Vec2 end(pm.kin.x, p.y);
+  WireStress ws = max_wire_stress_above(s, p, end, pm.f, floor_g, scratch);
+  if (first && ws.coil < 0) ws = wire_stress_at(s, p, end, pm.f, 0, 0.0);
+  if (ws.coil >= 0 && (first || ws.tau_eq > w->max_stress.tau_eq)) w->max_stress = ws, w->max_stress_pose = p;
+}
+
+void accumulate(WorkspaceLoads* w, const Spring& s, const PoseMechanics& pm) {
+  WireStressScratch scratch;
+  accumulate(w, s, pm, scratch);
+}
+
+FeasibleObserver make_loads_observer(const Spring& s, WorkspaceLoads* loads) {
+  // The observer owns the scratch of its search; copies of it share one (they are called
+  // in turn, as analyse_workspace calls its observer: never from two threads at once).
+  auto scratch = std::make_shared<WireStressScratch>();
+  return [s, loads, scratch](const PoseMechanics& pm) { accumulate(loads, s, pm, *scratch); };
+}
+
+nlohmann::json to_json(const WorkspaceLoads& w) {
+  const WireStress& m = w.max_stress;
+  return {{"samples", w.samples},
+          {"min_axial_length", number_or_null(w.min_axial_length)},
+          {"min_axial_length_pose", pose_json(w.min_axial_length_pose)},
+          {"max_axial_length", number_or_null(w.max_axial_length)},
+          {"max_axial_length_pose", pose_json(w.max_axial_length_pose)},
+          {"min_inner_length", number_or_null(w.min_inner_length)},
+          {"min_inner_length_pose", pose_json(w.min_inner_length_pose)},
+          {"max_axial_force", number_or_null(w.max_axial_force)},
+          {"max_axial_force_pose", pose_json(w.max_axial_force_pose)},
+          {"max_model_stress",
+           {{"tau_eq", w.samples ? number_or_null(m.tau_eq) : nullptr},
+            {"tau_torsion", w.samples ? number_or_null(m.tau_torsion) : nullptr},
+            {"sigma_bending", w.samples ? number_or_null(m.sigma_bending) : nullptr},
+            {"coil", w.samples ? nlohmann::json(m.coil) : nullptr},
+            {"alpha", w.samples ? number_or_null(m.alpha) : nullptr},
+            {"moments", w.samples ? nlohmann::json{m.moments(0), m.moments(1), m.moments(2)} : nullptr},
+            {"pose", pose_json(w.max_stress_pose)}}}};
+}
+
+}  // namespace springopt
