@@ -113,10 +113,12 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 }
 
 /// A run record without its timings and thread count, at every depth (a merge's record
-/// holds its parts' records).
+/// holds its parts' records). Also without results_sha256: the digest of the results text,
+/// which holds the checkout's absolute paths (input digests), so it differs from checkout
+/// to checkout; the results text itself is compared, normalised.
 void erase_timings(nlohmann::json& j) {
   if (j.is_object()) {
-    for (const char* key : {"timing", "evaluation_s", "threads"}) j.erase(key);
+    for (const char* key : {"timing", "evaluation_s", "threads", "results_sha256"}) j.erase(key);
     for (auto& [key, value] : j.items()) erase_timings(value);
   } else if (j.is_array()) {
     for (auto& value : j) erase_timings(value);
@@ -167,7 +169,8 @@ TEST_P(Golden, OutputIsTheSnapshotOfMain) {
       continue;
     }
     ASSERT_TRUE(fs::exists(want_file)) << want_file;
-    const std::string want = slurp(want_file.string());
+    // The snapshot normalised again, so that a key taken out later (results_sha256) is out of both.
+    const std::string want = normalised(f, slurp(want_file.string()), "@OUT@");
     if (got == want) continue;
     // The first differing line, to say where.
     std::istringstream a(got), b(want);
