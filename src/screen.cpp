@@ -121,7 +121,7 @@ bool excluded_for_certain(const SearchSpec& s, const Evaluation& coarse) {
 }
 
 std::vector<Evaluation> evaluate_screened(const Problem& p, const SearchSpec& s, const std::vector<Design>& designs,
-                                          const std::vector<bool>& keep, int threads, bool progress,
+                                          const std::vector<bool>& keep, int threads, const ProgressFn& progress,
                                           const std::function<bool()>& cancel, ScreenReport* report) {
   if (p.model.workspace.ntheta % kCoarseDivisor != 0)
     throw std::invalid_argument("evaluate_screened: the problem's ntheta (" + std::to_string(p.model.workspace.ntheta) +

@@ -49,7 +49,7 @@ struct ScreenReport {
 /// (workspace.coarse true). Problem's ntheta must be a multiple of kCoarseDivisor
 /// (std::invalid_argument otherwise). Deterministic for any thread count.
 std::vector<Evaluation> evaluate_screened(const Problem& p, const SearchSpec& s, const std::vector<Design>& designs,
-                                          const std::vector<bool>& keep, int threads, bool progress,
+                                          const std::vector<bool>& keep, int threads, const ProgressFn& progress,
                                           const std::function<bool()>& cancel, ScreenReport* report = nullptr);
 
 }  // namespace springopt

@@ -1,0 +1,70 @@
+// The archive of evaluations (docs/SEARCH.md): designs are evaluated once each, in
+// parallel, in input order; every strategy adds to it through Archive::add.
+#include <set>
+#include <sstream>
+
+#include "internal.hpp"
+#include "springopt/screen.hpp"
+
+namespace springopt {
+
+std::string design_key(const Design& d) {
+  std::ostringstream s;
+  s.precision(17);
+  s << d.n << '|' << d.material << '|' << d.R << '|' << d.r << '|' << (d.H0 ? *d.H0 : -1.0) << '|' << d.part;
+  return s.str();
+}
+
+namespace search_detail {
+
+std::vector<std::size_t> Archive::add(const std::vector<Design>& designs, bool progress) {
+  std::vector<Design> fresh;
+  std::set<std::string> fresh_keys;
+  for (const Design& d : designs) {
+    const std::string key = design_key(d);
+    if (!index_.count(key) && fresh_keys.insert(key).second) fresh.push_back(d);
+  }
+  std::vector<Evaluation> evs = evaluate_designs(p_, fresh, threads_, progress ? o_.progress : ProgressFn(), o_.cancel);
+  for (Evaluation& e : evs) {
+    index_[design_key(e.design)] = out_->evaluations.size();
+    out_->evaluations.push_back(std::move(e));
+  }
+  std::vector<std::size_t> idx;
+  for (const Design& d : designs) idx.push_back(index_.at(design_key(d)));
+  return idx;
+}
+
+std::vector<std::size_t> Archive::add_screened(const SearchSpec& s, const std::vector<Design>& designs) {
+  std::vector<Design> fresh;
+  std::vector<bool> keep;
+  for (const Design& d : designs) {
+    const std::string key = design_key(d);
+    if (index_.count(key)) continue;
+    index_[key] = out_->evaluations.size() + fresh.size();
+    fresh.push_back(d);
+    keep.push_back(s.reference && design_key(*s.reference) == key);
+  }
+  ScreenReport report;
+  std::vector<Evaluation> evs = evaluate_screened(p_, s, fresh, keep, threads_, o_.progress, o_.cancel, &report);
+  for (Evaluation& e : evs) out_->evaluations.push_back(std::move(e));
+  out_->screened = true;
+  out_->screened_out += report.designs - report.refined;
+  std::vector<std::size_t> idx;
+  for (const Design& d : designs) idx.push_back(index_.at(design_key(d)));
+  return idx;
+}
+
+}  // namespace search_detail
+
+std::vector<Evaluation> evaluate_designs(const Problem& p, const std::vector<Design>& designs, int threads,
+                                         const ProgressFn& progress, const std::function<bool()>& cancel) {
+  for (std::size_t i = 0; i < designs.size(); ++i)  // validate all before any work
+    make_spring(p, designs[i], "design " + std::to_string(i) + (designs[i].part.empty() ? "" : " (part " + designs[i].part + ")"));
+  std::vector<Evaluation> out(designs.size());
+  std::function<void(std::size_t, std::size_t)> tick;
+  if (progress) tick = [&](std::size_t done, std::size_t total) { progress("designs", done, total); };
+  parallel_for(designs.size(), threads, [&](std::size_t i) { out[i] = evaluate_design(p, designs[i]); }, tick, cancel);
+  return out;
+}
+
+}  // namespace springopt
