@@ -72,6 +72,7 @@ add_library(springopt_lib
   src/selection.cpp
   src/parallel.cpp
   src/paths.cpp
+  src/text.cpp
   src/search/archive.cpp
   src/search/select.cpp
   src/search/parse.cpp
@@ -126,7 +127,7 @@ target_link_libraries(springopt_report PUBLIC springopt_lib PRIVATE Threads::Thr
 target_compile_options(springopt_report PRIVATE -Wall -Wextra -Wpedantic)
 
 # The command-line tool.
-add_executable(springopt src/cli/main.cpp src/cli/progress.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
+add_executable(springopt src/cli/main.cpp src/cli/help.cpp src/cli/progress.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
 target_link_libraries(springopt PRIVATE springopt_report springopt_lib fmt::fmt)
 target_compile_options(springopt PRIVATE -Wall -Wextra -Wpedantic)
 

@@ -8,18 +8,12 @@
 
 #include "springopt/pareto.hpp"
 #include "springopt/pareto_metrics.hpp"
+#include "springopt/text.hpp"
 
 namespace springopt {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string num(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
 
 bool all_finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
@@ -107,9 +101,9 @@ SelectionResult select_on_front(const SearchSpec& s, const std::vector<Evaluatio
   e << (knee ? "Knee" : "Compromise") << " of the " << which << " Pareto front (" << front.size() << " of "
     << candidates.size() << " candidates) over " << objectives_text(s) << ": design " << r.selected
     << (knee ? " has the largest sum of normalised objectives, " : " is nearest to the ideal point in normalised objectives, ")
-    << (knee ? num(score[order[0]]) : "distance " + num(-score[order[0]])) << ".";
+    << (knee ? g6(score[order[0]]) : "distance " + g6(-score[order[0]])) << ".";
   if (r.runner_up && front.size() > 1)
-    e << " Runner-up: design " << *r.runner_up << ", " << (knee ? num(score[order[1]]) : "distance " + num(-score[order[1]])) << ".";
+    e << " Runner-up: design " << *r.runner_up << ", " << (knee ? g6(score[order[1]]) : "distance " + g6(-score[order[1]])) << ".";
   if (knee && !knee_point(pts))
     e << " The front has no knee: no design between its extremes lies beyond the plane through them "
          "(the front is straight or bends away from the ideal point), so the largest sum is at an extreme"

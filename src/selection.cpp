@@ -9,6 +9,7 @@
 
 #include "springopt/json_util.hpp"
 #include "springopt/types.hpp"
+#include "springopt/text.hpp"
 
 namespace springopt {
 namespace {
@@ -59,19 +60,12 @@ TieRule parse_tie(const JsonObject& t) {
   return tie;
 }
 
-std::string format_number(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
-
 std::string describe(const TieRule& t) {
   switch (t.kind) {
     case Kind::none: return "by exact equality";
     case Kind::error_estimate: return "within the error estimates (|a - b| <= err_a + err_b)";
-    case Kind::relative: return "within relative tolerance " + format_number(t.value);
-    case Kind::absolute: return "within absolute tolerance " + format_number(t.value);
+    case Kind::relative: return "within relative tolerance " + g6(t.value);
+    case Kind::absolute: return "within absolute tolerance " + g6(t.value);
     case Kind::tolerance: return "where the manufacturing-tolerance intervals overlap";
   }
   return "";
@@ -115,7 +109,7 @@ void check_inputs(const SelectionRule& rule, const std::vector<std::vector<doubl
     for (std::size_t i = 0; i < n; ++i)
       if (!std::isnan(values[c][i]) && !(errors[c][i] >= 0.0))
         throw std::invalid_argument(crit + ": error estimate of design " + std::to_string(i) +
-                                    " must be >= 0 (got " + format_number(errors[c][i]) + ")");
+                                    " must be >= 0 (got " + g6(errors[c][i]) + ")");
   }
 }
 
@@ -202,7 +196,7 @@ SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<
       const auto& iv = intervals[c][i];
       if (!std::isnan(values[c][i]) && !(iv[0] <= values[c][i] && values[c][i] <= iv[1]))
         throw std::invalid_argument(crit + ": the tolerance interval of design " + std::to_string(i) +
-                                    " must hold its value (got [" + format_number(iv[0]) + ", " + format_number(iv[1]) + "])");
+                                    " must hold its value (got [" + g6(iv[0]) + ", " + g6(iv[1]) + "])");
     }
   }
 
@@ -240,7 +234,7 @@ SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<
     for (std::size_t i : candidates)
       if (tie(c, i, leader)) tied.push_back(i);
     text << "Criterion " << c + 1 << ", " << cr.figure << " (" << (cr.maximise ? "max" : "min")
-         << "): leader design " << leader << " with " << format_number(values[c][leader]) << "; "
+         << "): leader design " << leader << " with " << g6(values[c][leader]) << "; "
          << tied.size() << " of " << candidates.size() << (candidates.size() == 1 ? " candidate" : " candidates")
          << (tied.size() == 1 ? " ties" : " tie") << " with it " << describe(cr.tie) << ".\n";
     r.tied_sets.push_back(tied);

@@ -1,4 +1,5 @@
 #include "springopt/units.hpp"
+#include "springopt/text.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -13,15 +14,8 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
-
 /// A length in the unit a designer reads best: mm below 1 m, m above.
-std::string length_text(double metres) { return metres < 1.0 ? number(metres * 1000.0) + " mm" : number(metres) + " m"; }
+std::string length_text(double metres) { return metres < 1.0 ? g6(metres * 1000.0) + " mm" : g6(metres) + " m"; }
 
 }  // namespace
 
@@ -96,7 +90,7 @@ std::string implausible(Dimension d, double metres, double as_written, const std
     if (u == alt) continue;
     const double m = as_written * *unit_factor(UnitKind::length, alt);
     if (m >= lo && m <= hi)
-      return rule + "; likely a unit slip: read as " + number(as_written) + " " + alt + " it is plausible (" +
+      return rule + "; likely a unit slip: read as " + g6(as_written) + " " + alt + " it is plausible (" +
              length_text(m) + ")";
   }
   return rule;

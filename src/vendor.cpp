@@ -10,18 +10,12 @@
 #include "springopt/figures.hpp"
 #include "springopt/json_util.hpp"
 #include "springopt/types.hpp"
+#include "springopt/text.hpp"
 
 namespace springopt {
 namespace {
 
 nlohmann::json opt(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); }
-
-std::string g6(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
 
 // A vendor check: a dimensionless value against a limit by "<=", advisory (a fail flags the
 // part, it does not remove it); value, limit, status and basis are the caller's.

@@ -13,27 +13,6 @@
 #include "springopt/run_record.hpp"
 
 namespace springopt::cli {
-const char* const kCheckHelp =
-    "usage: springopt check (PROBLEM.json | RESULTS.json) [--expect TEXT]... [--no-file-expectations]\n"
-    "                       [--junit FILE.xml] [--out RESULTS.json] [--threads N] [--quiet]\n"
-    "\n"
-    "Checks expectations about a search's outcome and prints one line per expectation: the\n"
-    "expected value, the found value, the margin, the rule, and pass or FAIL.\n"
-    "A PROBLEM.json is run first (its /search, as 'optimise' runs it); a RESULTS.json (from\n"
-    "'optimise' or 'merge') is checked as written. The expectations are the problem's /expect\n"
-    "block (in a results file: the embedded problem's) and every --expect (docs/CI.md):\n"
-    "  selected D | not_selected D | runner_up D | in_optimal_set D | not_in_optimal_set D\n"
-    "  within_margin D FIGURE TIE [VALUE]   TIE: error_estimate | relative V | absolute V | none\n"
-    "  passes_checks D                      every non-advisory maker's check passes\n"
-    "  figure_range [D] FIGURE MIN MAX      D defaults to the selected design\n"
-    "D is n=10,material=4,R=0.015,r=0.0015, \"selected\" or \"reference\".\n"
-    "  --no-file-expectations   ignore the file's /expect block\n"
-    "  --junit FILE             also write the verdicts as JUnit XML (atomically)\n"
-    "  --out FILE               with a PROBLEM.json: also write the results file (atomically)\n"
-    "  --threads N, --quiet     as for optimise\n"
-    "Exit codes: 0 every expectation holds (known disagreements fail as documented),\n"
-    "1 an expectation fails (or a known disagreement unexpectedly holds), 2 bad input.\n";
-
 int run_check(int argc, char** argv) {
   // --expect may be repeated: take them out before the strict parser sees the rest.
   std::vector<std::string> texts;

@@ -89,46 +89,44 @@ Subject part_arg(const Args& a, const char* cmd) {
                    " parts: " + some + (spec.stock.size() > 5 ? ", ..." : "") + ")");
 }
 
+// A per-design command's arguments (--design, --out and `options`; --out is checked
+// writable before any work) and the problem and design they name.
+struct DesignArgs {
+  Args args;
+  Subject sub;
+};
+
+DesignArgs design_args(int argc, char** argv, const char* cmd, std::set<std::string> options) {
+  options.insert({"design", "out"});
+  Args a = checked_out(parse_args(argc, argv, 2, options, {}));
+  Subject sub = a.value("part") ? part_arg(a, cmd) : subject_arg(a, cmd);
+  return {std::move(a), std::move(sub)};
+}
+
+// Writes a per-design command's JSON with the model it was computed with; exit code 0.
+int emit_with_model(const Args& a, const Problem& p, nlohmann::json j) {
+  j["model"] = to_json(p.model);
+  emit(a, j.dump(2) + "\n");
+  return 0;
+}
+
 // ---- evaluate --------------------------------------------------------------------------
 
-const char* kEvaluateHelp =
-    "usage: springopt evaluate PROBLEM.json [--design D | --part ID] [--out FILE.json]\n"
-    "\n"
-    "Analyses the wrench-feasible workspace of one spring: the area A_w of the feasible\n"
-    "(theta, y) region [m rad] and A_xy swept by the platform centre [m^2], each with an\n"
-    "error estimate, and the minimum joint stiffness index min_fJ over the feasible poses.\n"
-    "  --design D   n=10,material=4,R=0.015,r=0.0015[,H0=0.105], or with units and diameters\n"
-    "               n=10,material=CuSn6,D=30mm,d=3mm,L0=105mm (R, D, OD or ID; r or d; H0 or L0;\n"
-    "               mm, cm, m, in; a bare number is in metres); default: the problem's /design\n"
-    "  --part ID    instead of --design: the part of the problem's stock list (/search/space)\n"
-    "  --out FILE   write the JSON there (atomically) instead of stdout\n";
-
 int run_evaluate(int argc, char** argv) {
-  const Args a = checked_out(parse_args(argc, argv, 2, {"design", "out", "part"}, {}));
-  const Subject sub = a.value("part") ? part_arg(a, "evaluate") : subject_arg(a, "evaluate");
+  const auto [a, sub] = design_args(argc, argv, "evaluate", {"part"});
   const Problem& p = sub.problem;
   const Evaluation e = evaluate_design(p, sub.design, sub.where);
   nlohmann::json j = to_json(e);
   j["datasheet"] = to_json(datasheet(p, e));
   j["springopt_version"] = SPRINGOPT_VERSION;
   j["problem"] = p.file;
-  j["model"] = to_json(p.model);
-  emit(a, j.dump(2) + "\n");
-  return 0;
+  return emit_with_model(a, p, std::move(j));
 }
 
 // ---- pose ------------------------------------------------------------------------------
 
-const char* kPoseHelp =
-    "usage: springopt pose PROBLEM.json [--design D] --y Y --theta THETA [--out FILE.json]\n"
-    "\n"
-    "Every figure at one pose (y [m], theta [rad]): x, cable lengths l, tensions T, the\n"
-    "spring's Kp (3x3, order y, x, theta) and K (3x2), the spring index f, the joint's\n"
-    "Cartesian stiffness KJ (3x2, rows Fx, Fy, Mz) and fJ, and feasibility with its reason.\n";
-
 int run_pose(int argc, char** argv) {
-  const Args a = checked_out(parse_args(argc, argv, 2, {"design", "out", "y", "theta"}, {}));
-  const Subject sub = subject_arg(a, "pose");
+  const auto [a, sub] = design_args(argc, argv, "pose", {"y", "theta"});
   const Problem& p = sub.problem;
   const auto y = a.number("y"), theta = a.number("theta");
   if (!y || !theta) throw InputError("pose needs --y and --theta");
@@ -139,24 +137,13 @@ int run_pose(int argc, char** argv) {
   const PoseMechanics pm = evaluate_pose(p.joint, s, p.model.spring, Pose{*y, *theta}, true);
   nlohmann::json j = pose_to_json(pm, classify(p.limits, pm));
   j["design"] = to_json(sub.design);
-  j["model"] = to_json(p.model);
-  emit(a, j.dump(2) + "\n");
-  return 0;
+  return emit_with_model(a, p, std::move(j));
 }
 
 // ---- map -------------------------------------------------------------------------------
 
-const char* kMapHelp =
-    "usage: springopt map PROBLEM.json [--design D] [--ny N] [--ntheta M] [--out FILE.csv]\n"
-    "\n"
-    "Evaluates every node of an (N+1) x (M+1) grid over the problem's (y, theta) domain and\n"
-    "writes one CSV row per pose: y,theta,x,T1,T2,f,fJ,feasible,reason (y fastest).\n"
-    "  --ny N       y cells (default 60, 1..4096)\n"
-    "  --ntheta M   theta cells (default 74, 1..4096)\n";
-
 int run_map(int argc, char** argv) {
-  const Args a = checked_out(parse_args(argc, argv, 2, {"design", "out", "ny", "ntheta"}, {}));
-  const Subject sub = subject_arg(a, "map");
+  const auto [a, sub] = design_args(argc, argv, "map", {"ny", "ntheta"});
   const Problem& p = sub.problem;
   const int ny = a.integer("ny", 1, 4096).value_or(60);
   const int nt = a.integer("ntheta", 1, 4096).value_or(74);
@@ -174,23 +161,6 @@ int run_map(int argc, char** argv) {
 }
 
 // ---- optimise ----------------------------------------------------------------------------
-
-const char* kOptimiseHelp =
-    "usage: springopt optimise PROBLEM.json [--out RESULTS.json] [--threads N] [--shard K/N] [--full-detail]\n"
-    "                          [--quiet]\n"
-    "\n"
-    "Runs the search the problem declares (/search: a product of series, a stock list, or\n"
-    "continuous bounds with NLopt; enumeration, the paper's staged search or NLopt), applies\n"
-    "/constraints, builds the Pareto front of /objectives and selects by /selection.\n"
-    "Writes the results JSON (docs/RESULTS-FORMAT.md) atomically to --out, or to stdout;\n"
-    "with --out, a short summary goes to stdout.\n"
-    "  --threads N   worker threads (default: the problem's /search/threads, else all cores)\n"
-    "  --shard K/N   evaluate only the K-th of N parts of an enumeration (0 <= K < N) and write\n"
-    "                a partial result for 'springopt merge'\n"
-    "  --full-detail every design in full detail (default: full detail for the front, the\n"
-    "                optimal set, the selected, runner-up and reference designs, a compact row\n"
-    "                for the others; docs/RESULTS-FORMAT.md)\n"
-    "  --quiet       no progress on stderr (a bar on a terminal, else a line per 10 %)\n";
 
 int run_optimise(int argc, char** argv) {
   const Args a = checked_out(parse_args(argc, argv, 2, {"out", "threads", "shard"}, {"quiet", "full-detail"}));
@@ -224,15 +194,6 @@ int run_optimise(int argc, char** argv) {
 }
 
 // ---- merge -------------------------------------------------------------------------------
-
-const char* kMergeHelp =
-    "usage: springopt merge PART.json... --out RESULTS.json\n"
-    "\n"
-    "Combines the partial results of 'springopt optimise PROBLEM.json --shard K/N' (one file\n"
-    "per K, in any order) into the result of the one-process run, byte for byte. Written\n"
-    "atomically, with the run record RESULTS.json.run beside it; a summary goes to stdout.\n"
-    "Refused (exit 2) when the merged result needs in full detail a design that its shard\n"
-    "kept as a compact row: run the shards with --full-detail then (docs/PERFORMANCE.md).\n";
 
 int run_merge(int argc, char** argv) {
   const Args a = checked_out(parse_args(argc, argv, 2, {"out"}, {}));

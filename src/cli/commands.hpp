@@ -12,8 +12,16 @@ struct Command {
 
 // Commands in files of their own (the others are in commands.cpp).
 int run_report(int argc, char** argv);  ///< report_command.cpp
-extern const char* const kReportHelp;
 int run_check(int argc, char** argv);   ///< check_command.cpp
+
+// The help texts (help.cpp): `springopt --help` and each command's.
+extern const char* const kUsage;
+extern const char* const kEvaluateHelp;
+extern const char* const kPoseHelp;
+extern const char* const kMapHelp;
+extern const char* const kOptimiseHelp;
+extern const char* const kReportHelp;
+extern const char* const kMergeHelp;
 extern const char* const kCheckHelp;
 
 /// Every subcommand of the tool.

@@ -9,25 +9,6 @@
 
 namespace {
 
-const char* kUsage =
-    "springopt " SPRINGOPT_VERSION " — choose the spring of a cable-driven hybrid joint\n"
-    "\n"
-    "usage: springopt COMMAND [ARGS] [--help]\n"
-    "\n"
-    "commands:\n"
-    "  evaluate PROBLEM.json [--design D] [--out FILE]   workspace, areas and min f_J of one design\n"
-    "  pose PROBLEM.json [--design D] --y Y --theta T    every figure at one pose\n"
-    "  map PROBLEM.json [--design D] [--ny N --ntheta M] [--out FILE.csv]\n"
-    "                                                    one CSV row per grid pose\n"
-    "  optimise PROBLEM.json [--out RESULTS.json]         the search the problem declares\n"
-    "  report RESULTS.json --out DIR                      HTML report with figures (PNG, SVG)\n"
-    "  merge PART.json... --out RESULTS.json              combine the shards of an enumeration\n"
-    "  check PROBLEM.json|RESULTS.json [--expect E]...   guard a decision: exit 0 all hold, 1 one fails\n"
-    "\n"
-    "D is \"n=10,material=4,R=0.015,r=0.0015\" (optionally H0=...); without --design the\n"
-    "problem's own design is used. SI units throughout. JSON goes to stdout unless --out.\n"
-    "Run 'springopt COMMAND --help' for the options of a command.\n";
-
 // --help or -h anywhere after the command name.
 bool wants_help(int argc, char** argv) {
   for (int i = 2; i < argc; ++i)

@@ -17,25 +17,6 @@
 
 namespace springopt::cli {
 
-const char* const kReportHelp =
-    "usage: springopt report RESULTS.json --out DIR [--problem PROBLEM.json] [--map-grid NYxNTHETA]\n"
-    "                        [--tension-theta RAD] [--threads N] [--quiet]\n"
-    "\n"
-    "Writes a design-review report of an optimisation result into the folder DIR: index.html\n"
-    "(self-contained: every figure is a file beside it) and every figure as PNG and SVG, each with\n"
-    "the gnuplot script (.gp) and data (.dat) that drew it. Figures: the Pareto front of A_w against\n"
-    "min f_J; A_w and min f_J per stage against the varying parameters; for the selected design (and\n"
-    "the reference) the workspace by reason, the cable tensions at one theta, the spring index f and\n"
-    "the joint index f_J; the manufacturability checks when the designs carry them. Needs gnuplot.\n"
-    "  --out DIR          the report folder; an existing one is replaced only on success and only if\n"
-    "                     it is empty or an earlier report\n"
-    "  --problem FILE     the problem to re-evaluate the selected design in (default: the document\n"
-    "                     recorded in the results, catalogues resolved against its original folder)\n"
-    "  --map-grid NYxNT   cells of the workspace maps in y and theta (default 120x148)\n"
-    "  --tension-theta T  theta of the cable-tension plot [rad] (default -0.628, i.e. -36 degrees)\n"
-    "  --threads N        threads for the workspace maps (default: all cores)\n"
-    "  --quiet            no progress on stderr (a bar on a terminal, else a line per 10 %)\n";
-
 namespace {
 
 void parse_grid(const std::string& text, ReportOptions* o) {
