@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "springopt/text.hpp"
 #include "springopt/vendor.hpp"
 
 namespace springopt {
@@ -109,11 +110,7 @@ const FigureDef* find_figure(const std::string& name) {
 }
 
 const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    for (const FigureDef& f : figure_table()) v.push_back(f.name);
-    return v;
-  }();
+  static const std::vector<std::string> names = names_of(figure_table(), [](const FigureDef& f) { return f.name; });
   return names;
 }
 

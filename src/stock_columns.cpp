@@ -3,6 +3,8 @@
 #include <cctype>
 #include <map>
 
+#include "springopt/text.hpp"
+
 namespace springopt::stock {
 namespace {
 
@@ -83,46 +85,38 @@ std::string normalise(const std::string& s) {
 /// letters (d, D, n) are not aliases: case cannot be told apart after normalising, and a
 /// column map says which is which.
 const std::map<std::string, Quantity>& aliases() {
-  static const std::map<std::string, Quantity> m = {
-      {"part number", Quantity::part}, {"part no", Quantity::part}, {"part no.", Quantity::part},
-      {"part #", Quantity::part}, {"part", Quantity::part}, {"part id", Quantity::part},
-      {"catalogue number", Quantity::part}, {"catalog number", Quantity::part}, {"catalogue no.", Quantity::part},
-      {"catalog no.", Quantity::part}, {"article number", Quantity::part}, {"article no.", Quantity::part},
-      {"item number", Quantity::part}, {"order number", Quantity::part}, {"artikelnummer", Quantity::part},
-      {"material", Quantity::material}, {"wire material", Quantity::material}, {"material id", Quantity::material},
-      {"werkstoff", Quantity::material},
-      {"wire diameter", Quantity::d}, {"wire dia", Quantity::d}, {"wire dia.", Quantity::d},
-      {"wire size", Quantity::d}, {"drahtdurchmesser", Quantity::d},
-      {"outside diameter", Quantity::OD}, {"outer diameter", Quantity::OD}, {"outside dia", Quantity::OD},
-      {"outside dia.", Quantity::OD}, {"od", Quantity::OD}, {"o.d.", Quantity::OD},
-      {"aussendurchmesser", Quantity::OD}, {"au\xC3\x9f" "endurchmesser", Quantity::OD},
-      {"inside diameter", Quantity::ID}, {"inner diameter", Quantity::ID}, {"inside dia", Quantity::ID},
-      {"inside dia.", Quantity::ID}, {"id", Quantity::ID}, {"i.d.", Quantity::ID}, {"innendurchmesser", Quantity::ID},
-      {"mean diameter", Quantity::D}, {"mean coil diameter", Quantity::D}, {"mean dia", Quantity::D},
-      {"mean dia.", Quantity::D}, {"mittlerer durchmesser", Quantity::D},
-      {"active coils", Quantity::n}, {"number of active coils", Quantity::n}, {"active turns", Quantity::n},
-      {"working coils", Quantity::n}, {"federnde windungen", Quantity::n},
-      {"total coils", Quantity::n_total}, {"number of coils", Quantity::n_total}, {"total turns", Quantity::n_total},
-      {"gesamtwindungen", Quantity::n_total},
-      {"free length", Quantity::L0}, {"free height", Quantity::L0}, {"unloaded length", Quantity::L0},
-      {"l0", Quantity::L0},
-      {"solid length", Quantity::Lc}, {"solid height", Quantity::Lc}, {"lc", Quantity::Lc},
-      {"blockl\xC3\xA4nge", Quantity::Lc},
-      {"rate", Quantity::rate}, {"spring rate", Quantity::rate}, {"spring constant", Quantity::rate},
-      {"federrate", Quantity::rate},
-      {"max load", Quantity::max_load}, {"max. load", Quantity::max_load}, {"maximum load", Quantity::max_load},
-      {"max force", Quantity::max_load}, {"max. force", Quantity::max_load}, {"maximum force", Quantity::max_load},
-      {"tensile strength", Quantity::Rm}, {"rm", Quantity::Rm},
-      {"ends", Quantity::end_type}, {"end type", Quantity::end_type}, {"end style", Quantity::end_type},
-      {"end", Quantity::end_type},
-      {"price", Quantity::price}, {"unit price", Quantity::price}, {"price each", Quantity::price},
-      {"preis", Quantity::price},
-      {"stock", Quantity::stock}, {"in stock", Quantity::stock}, {"stock qty", Quantity::stock},
-      {"stock quantity", Quantity::stock}, {"qty in stock", Quantity::stock}, {"quantity in stock", Quantity::stock},
-      {"on hand", Quantity::stock}, {"lagerbestand", Quantity::stock}, {"bestand", Quantity::stock},
-      {"finish", Quantity::finish}, {"surface finish", Quantity::finish}, {"coating", Quantity::finish},
-      {"surface", Quantity::finish}, {"oberfl\xC3\xA4" "che", Quantity::finish},
+  // Each quantity with its aliases (a header names one quantity only).
+  static const std::vector<std::pair<Quantity, std::vector<const char*>>> groups = {
+      {Quantity::part, {"part number", "part no", "part no.", "part #", "part", "part id", "catalogue number",
+          "catalog number", "catalogue no.", "catalog no.", "article number", "article no.", "item number",
+          "order number", "artikelnummer"}},
+      {Quantity::material, {"material", "wire material", "material id", "werkstoff"}},
+      {Quantity::d, {"wire diameter", "wire dia", "wire dia.", "wire size", "drahtdurchmesser"}},
+      {Quantity::OD, {"outside diameter", "outer diameter", "outside dia", "outside dia.", "od", "o.d.",
+          "aussendurchmesser", "au\xC3\x9f" "endurchmesser"}},
+      {Quantity::ID, {"inside diameter", "inner diameter", "inside dia", "inside dia.", "id", "i.d.",
+          "innendurchmesser"}},
+      {Quantity::D, {"mean diameter", "mean coil diameter", "mean dia", "mean dia.", "mittlerer durchmesser"}},
+      {Quantity::n, {"active coils", "number of active coils", "active turns", "working coils",
+          "federnde windungen"}},
+      {Quantity::n_total, {"total coils", "number of coils", "total turns", "gesamtwindungen"}},
+      {Quantity::L0, {"free length", "free height", "unloaded length", "l0"}},
+      {Quantity::Lc, {"solid length", "solid height", "lc", "blockl\xC3\xA4nge"}},
+      {Quantity::rate, {"rate", "spring rate", "spring constant", "federrate"}},
+      {Quantity::max_load, {"max load", "max. load", "maximum load", "max force", "max. force", "maximum force"}},
+      {Quantity::Rm, {"tensile strength", "rm"}},
+      {Quantity::end_type, {"ends", "end type", "end style", "end"}},
+      {Quantity::price, {"price", "unit price", "price each", "preis"}},
+      {Quantity::stock, {"stock", "in stock", "stock qty", "stock quantity", "qty in stock", "quantity in stock",
+          "on hand", "lagerbestand", "bestand"}},
+      {Quantity::finish, {"finish", "surface finish", "coating", "surface", "oberfl\xC3\xA4" "che"}},
   };
+  static const std::map<std::string, Quantity> m = [] {
+    std::map<std::string, Quantity> out;
+    for (const auto& [q, names] : groups)
+      for (const char* name : names) out.emplace(name, q);
+    return out;
+  }();
   return m;
 }
 
@@ -151,11 +145,7 @@ std::optional<Meaning> native_column(const std::string& name) {
 }
 
 const std::vector<std::string>& native_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& kv : natives()) out.push_back(kv.first);
-    return out;
-  }();
+  static const std::vector<std::string> names = names_of(natives(), [](const auto& kv) { return kv.first; });
   return names;
 }
 

@@ -4,11 +4,20 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace springopt {
 
 /// x with 6 significant digits, as a C++ stream prints it by default (printf's %g):
 /// 0.015, 1.5e-05, 2.5e+09, nan, inf.
 std::string g6(double x);
+
+/// The names of a table's rows, in the table's order: name(row) for each row.
+template <class Rows, class Name>
+std::vector<std::string> names_of(const Rows& rows, Name name) {
+  std::vector<std::string> out;
+  for (const auto& row : rows) out.emplace_back(name(row));
+  return out;
+}
 
 }  // namespace springopt
