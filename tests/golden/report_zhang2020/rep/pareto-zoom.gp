@@ -14,11 +14,11 @@ set grid lc rgb '#dddddd'
 set key below left Left reverse vertical maxrows 6 width 2 spacing 1.15
 set format x '%.4g'
 set format y '%.6g'
-set xrange [0.03847850923:0.03919911432]
+set xrange [0.03847850925:0.03919911442]
 set yrange [1.978917065:1.979103707]
 set label 1 "selected #43" at 0.03879837243,1.978944716 offset char -1.5,-1.3 right tc rgb '#d62728' font ',11' noenhanced front
-set label 2 "runner-up #50" at 0.03853940543,1.978997153 offset char 0,-1.5 center tc rgb '#9467bd' font ',11' noenhanced front
-set label 3 "the paper's choice #83" at 0.03904687381,1.979082969 offset char 1.5,1.3 left tc rgb '#ff7f0e' font ',11' noenhanced front
+set label 2 "runner-up #50" at 0.03853940547,1.978997153 offset char 0,-1.5 center tc rgb '#9467bd' font ',11' noenhanced front
+set label 3 "the paper's choice #83" at 0.03904687389,1.979082969 offset char 1.5,1.3 left tc rgb '#ff7f0e' font ',11' noenhanced front
 plot 'pareto.dat' index 0 using 2:($3/1000000000) with points pt 7 ps 0.6 lc rgb '#a8a8a8' title "admissible designs (17)" noenhanced, \
   '' index 1 using 2:($3/1000000000) with linespoints pt 7 ps 0.9 lw 2 lc rgb '#1f77b4' title "Pareto front (5 designs)" noenhanced, \
   '' index 2 using 2:($3/1000000000) with points pt 6 ps 2.4 lw 2 lc rgb '#2ca02c' title "optimal set of the selection (1)" noenhanced, \

@@ -19,9 +19,9 @@ set style textbox opaque noborder
 set label 1 "selected #43" at graph 0.06, graph 0.92 left tc rgb '#d62728' font ',11' noenhanced boxed front
 set arrow 1 from graph 0.15, graph 0.92 to first 0.03879837243, first 1.978944716 lc rgb '#d62728' lw 1 head size screen 0.008,20 back
 set label 2 "runner-up #50" at graph 0.06, graph 0.845 left tc rgb '#9467bd' font ',11' noenhanced boxed front
-set arrow 2 from graph 0.158, graph 0.845 to first 0.03853940543, first 1.978997153 lc rgb '#9467bd' lw 1 head size screen 0.008,20 back
+set arrow 2 from graph 0.158, graph 0.845 to first 0.03853940547, first 1.978997153 lc rgb '#9467bd' lw 1 head size screen 0.008,20 back
 set label 3 "the paper's choice #83" at graph 0.06, graph 0.77 left tc rgb '#ff7f0e' font ',11' noenhanced boxed front
-set arrow 3 from graph 0.225, graph 0.77 to first 0.03904687381, first 1.979082969 lc rgb '#ff7f0e' lw 1 head size screen 0.008,20 back
+set arrow 3 from graph 0.225, graph 0.77 to first 0.03904687389, first 1.979082969 lc rgb '#ff7f0e' lw 1 head size screen 0.008,20 back
 plot 'pareto.dat' index 0 using 2:($3/1000000000) with points pt 7 ps 0.6 lc rgb '#a8a8a8' title "admissible designs (17)" noenhanced, \
   '' index 1 using 2:($3/1000000000) with linespoints pt 7 ps 0.9 lw 2 lc rgb '#1f77b4' title "Pareto front (5 designs)" noenhanced, \
   '' index 2 using 2:($3/1000000000) with points pt 6 ps 2.4 lw 2 lc rgb '#2ca02c' title "optimal set of the selection (1)" noenhanced, \
