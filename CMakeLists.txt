@@ -44,8 +44,6 @@ add_library(springopt_lib
   src/refinement_limits.cpp
   src/material.cpp
   src/problem.cpp
-  src/json_util.cpp
-  src/json_limits.cpp
   src/output_file.cpp
   src/markup.cpp
   src/bounds.cpp
@@ -82,6 +80,13 @@ add_library(springopt_lib
   src/datasheet.cpp
   src/expect.cpp
   src/tolerance.cpp
+  # The io layer (docs/ARCHITECTURE.md): the only code that includes nlohmann/json.
+  src/io/json_util.cpp
+  src/io/json_limits.cpp
+  src/io/selection.cpp
+  src/io/evaluation.cpp
+  src/io/tolerance.cpp
+  src/io/manufacturing.cpp
 )
 add_library(springopt::springopt ALIAS springopt_lib)
 if(SPRINGOPT_HOT_FLAGS)

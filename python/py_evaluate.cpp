@@ -15,6 +15,7 @@
 #include "springopt/types.hpp"
 #include "springopt/version.hpp"
 #include "springopt/workspace.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt::py {
 

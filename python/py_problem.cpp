@@ -5,9 +5,10 @@
 #include <pybind11/stl.h>
 
 #include "py_common.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt::py {
 

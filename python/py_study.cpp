@@ -10,6 +10,7 @@
 #include "springopt/results.hpp"
 #include "springopt/search.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt::py {
 

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
 
 namespace springopt {

@@ -6,9 +6,10 @@
 
 #include "springopt/datasheet.hpp"
 #include "springopt/figures.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/reasons.hpp"
 #include "springopt/results.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

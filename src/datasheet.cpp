@@ -3,8 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/manufacturing.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {
@@ -45,7 +46,7 @@ Datasheet datasheet(const Problem& p, const Evaluation& e) {
   ds.spring_index = s.R / s.r;
   ds.n_active = s.n;
   ds.n_total = s.n + p.checks.end_coils;
-  ds.ends = to_string(p.checks.end_type);
+  ds.ends = io::name_of(io::kEndTypes, p.checks.end_type);
   ds.L0_mm = 1e3 * s.H0;
   const double Lc = solid_length(s, p.checks);
   ds.Lc_mm = 1e3 * Lc;

@@ -7,8 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
+#include "springopt/io/values.hpp"
 #include "markup.hpp"
 
 namespace springopt {
@@ -478,7 +479,7 @@ std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, cons
           auto it = std::find_if(a.checks.begin(), a.checks.end(), [&](const CheckResult& cr) { return cr.name == n; });
           if (it == a.checks.end()) throw InputError(e.where + "/checks: value \"" + n + "\": the run has no result for this check");
           if (it->status != CheckResult::Status::pass)
-            failing += (failing.empty() ? "" : ", ") + n + " (" + to_string(it->status) + ": " + num(it->value) + " " + it->relation + " " + num(it->limit) + " " + it->unit + ")";
+            failing += (failing.empty() ? "" : ", ") + n + " (" + io::name_of(io::kCheckStatuses, it->status) + ": " + num(it->value) + " " + it->relation + " " + num(it->limit) + " " + it->unit + ")";
         }
         r.expected = label(out, id) + " passes " + (e.checks == std::vector<std::string>{"all"} ? "every required check" : std::to_string(names.size()) + " named checks");
         r.found = failing.empty() ? "passes all " + std::to_string(names.size()) : "fails " + failing;

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "springopt/bounds.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
 
 namespace springopt {

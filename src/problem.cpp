@@ -7,8 +7,9 @@
 #include <utility>
 
 #include "springopt/bounds.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {
@@ -138,10 +139,8 @@ std::vector<Material> parse_problem_materials(const JsonObject& root, const std:
 ModelOptions parse_model(const JsonObject& o) {
   o.allow_only({"dx_form", "coil_integral", "quadrature_nodes", "workspace"});
   ModelOptions m;
-  m.spring.dx_form = o.choice("dx_form", {"paper", "exact"}, "paper") == "exact" ? DxForm::exact : DxForm::paper;
-  m.spring.integral = o.choice("coil_integral", {"closed_form", "gauss_legendre"}, "closed_form") == "gauss_legendre"
-                          ? CoilIntegral::gauss_legendre
-                          : CoilIntegral::closed_form;
+  m.spring.dx_form = io::read_enum(o, "dx_form", io::kDxForms, DxForm::paper);
+  m.spring.integral = io::read_enum(o, "coil_integral", io::kCoilIntegrals, CoilIntegral::closed_form);
   m.spring.quadrature_nodes = integer_in(o, "quadrature_nodes", 2, 200, m.spring.quadrature_nodes);
   if (o.has("workspace")) {
     const JsonObject w = o.object("workspace");
@@ -286,8 +285,8 @@ nlohmann::json to_json(const Design& d) {
 }
 
 nlohmann::json to_json(const ModelOptions& m) {
-  nlohmann::json j = {{"dx_form", m.spring.dx_form == DxForm::exact ? "exact" : "paper"},
-          {"coil_integral", m.spring.integral == CoilIntegral::gauss_legendre ? "gauss_legendre" : "closed_form"},
+  nlohmann::json j = {{"dx_form", io::name_of(io::kDxForms, m.spring.dx_form)},
+          {"coil_integral", io::name_of(io::kCoilIntegrals, m.spring.integral)},
           {"quadrature_nodes", m.spring.quadrature_nodes},
           {"workspace",
            {{"ny", m.workspace.ny},

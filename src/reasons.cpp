@@ -6,6 +6,7 @@
 #include <map>
 
 #include "springopt/search.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

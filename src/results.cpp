@@ -7,10 +7,11 @@
 
 #include "springopt/compact_rows.hpp"
 #include "springopt/front_selection.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/nsga2_search.hpp"
 #include "springopt/reasons.hpp"
 #include "springopt/verdict.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {
@@ -51,34 +52,6 @@ std::string design_text(const nlohmann::json& d) {
   return s.str();
 }
 
-namespace {
-
-/// The checks object of an evaluation's JSON (to_json(std::vector<CheckResult>)) read back.
-std::vector<CheckResult> checks_from_json(const nlohmann::json& checks) {
-  const auto num = [](const nlohmann::json& v) {
-    return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
-  };
-  std::vector<CheckResult> out;
-  for (auto it = checks.begin(); it != checks.end(); ++it) {
-    CheckResult c;
-    c.name = it.key();
-    const auto& v = it.value();
-    c.value = num(v.at("value"));
-    c.limit = num(v.at("limit"));
-    c.unit = v.value("unit", "");
-    c.relation = v.value("relation", "");
-    c.basis = v.value("basis", "");
-    c.advisory = v.value("advisory", false);
-    const std::string st = v.at("status");
-    c.status = st == "pass" ? CheckResult::Status::pass
-               : st == "fail" ? CheckResult::Status::fail : CheckResult::Status::not_evaluable;
-    out.push_back(c);
-  }
-  return out;
-}
-
-}  // namespace
-
 std::optional<ReferenceReport> report_reference(const Problem& p, const SearchSpec& s, SearchOutcome* out) {
   if (!s.reference) return std::nullopt;
   ReferenceReport r;
@@ -115,11 +88,9 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
   j["problem"] = {{"file", p.file}, {"name", p.name}, {"document", p.raw}, {"folder", problem_folder(p)}};
   j["inputs"] = input_digests(p, s);
   j["model"] = to_json(p.model);
-  const char* kinds[] = {"product", "stock", "continuous"};
-  const char* methods[] = {"enumerate", "staged", "nlopt", "nsga2"};
-  j["search"] = {{"space", kinds[static_cast<int>(s.kind)]},
+  j["search"] = {{"space", io::name_of(io::kSpaceKinds, s.kind)},
                  {"source", s.space_source},
-                 {"method", methods[static_cast<int>(s.method)]},
+                 {"method", io::name_of(io::kMethods, s.method)},
                  {"shard", {{"index", o.shard_index}, {"count", o.shard_count}}},
                  {"detail", o.full_detail ? "full" : "compact"},
                  {"designs_evaluated", out.evaluations.size()}};
@@ -147,7 +118,7 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
     for (const CheckResult& c : e.checks) {
       nlohmann::json& row = summary[c.name];
       if (row.is_null()) row = {{"pass", 0}, {"fail", 0}, {"not_evaluable", 0}, {"advisory", c.advisory}};
-      row[to_string(c.status)] = row[to_string(c.status)].get<int>() + 1;
+      row[io::name_of(io::kCheckStatuses, c.status)] = row[io::name_of(io::kCheckStatuses, c.status)].get<int>() + 1;
     }
   j["checks_summary"] = summary;
 
@@ -269,86 +240,6 @@ std::string results_summary(const nlohmann::json& r, const nlohmann::json& run) 
   return s;
 }
 
-Evaluation evaluation_from_json(const nlohmann::json& j) {
-  Evaluation e;
-  const auto& d = j.at("design");
-  e.design.n = d.at("n");
-  e.design.material = d.at("material");
-  e.design.R = d.at("R");
-  e.design.r = d.at("r");
-  if (d.contains("H0")) e.design.H0 = d.at("H0").get<double>();
-  if (d.contains("part")) e.design.part = d.at("part").get<std::string>();
-  if (d.contains("vendor")) e.design.vendor = std::make_shared<VendorData>(vendor_from_json(d.at("vendor"), "results"));
-  const auto& sp = j.at("spring");
-  e.spring = Spring{sp.at("n"), sp.at("R"), sp.at("r"), sp.at("E"), sp.at("G"), sp.at("H0")};
-  auto num = [](const nlohmann::json& v) { return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>(); };
-  WorkspaceResult& w = e.workspace;
-  w.A_w = j.at("A_w");
-  w.A_w_error = j.at("A_w_error");
-  w.A_xy = j.at("A_xy");
-  w.A_xy_error = j.at("A_xy_error");
-  w.min_fJ = num(j.at("min_fJ"));
-  if (j.contains("min_fJ_pose")) w.min_fJ_pose = {num(j.at("min_fJ_pose").at("y")), num(j.at("min_fJ_pose").at("theta"))};
-  // A compact row (compact_rows.hpp) has no pose, cost or samples: NaN and 0 as for no workspace.
-  if (j.contains("poses_evaluated")) w.poses_evaluated = j.at("poses_evaluated");
-  if (j.contains("feasible_samples")) w.feasible_samples = j.at("feasible_samples");
-  if (j.contains("refinement")) {  // written since issue 13 (optional in older files)
-    const auto& rf = j.at("refinement");
-    w.A_w_tol = rf.at("A_w_tol");
-    w.y_root_tol = rf.at("y_root_tol");
-    w.sections_evaluated = rf.at("sections");
-    const auto& pn = rf.at("panels");
-    w.panels_at_tolerance = pn.at(0), w.panels_at_floor = pn.at(1), w.panels_at_depth = pn.at(2), w.panels_at_budget = pn.at(3);
-  }
-  w.y_feasible_min = num(j.at("extremes").at("y_feasible_min"));
-  w.max_compression_force = num(j.at("extremes").at("max_compression_force"));
-  w.max_tension = num(j.at("extremes").at("max_tension"));
-  if (d.contains("Rm")) e.design.Rm = d.at("Rm").get<double>();
-  if (j.contains("loads")) {
-    const auto& l = j.at("loads");
-    auto pose = [&](const nlohmann::json& p) { return Pose{num(p.at("y")), num(p.at("theta"))}; };
-    WorkspaceLoads& w = e.loads;
-    w.samples = l.at("samples");
-    w.min_axial_length = num(l.at("min_axial_length"));
-    w.min_axial_length_pose = pose(l.at("min_axial_length_pose"));
-    if (l.contains("max_axial_length")) {  // written since the data sheet (optional in older files)
-      w.max_axial_length = num(l.at("max_axial_length"));
-      w.max_axial_length_pose = pose(l.at("max_axial_length_pose"));
-    }
-    w.min_inner_length = num(l.at("min_inner_length"));
-    w.min_inner_length_pose = pose(l.at("min_inner_length_pose"));
-    w.max_axial_force = num(l.at("max_axial_force"));
-    w.max_axial_force_pose = pose(l.at("max_axial_force_pose"));
-    const auto& m = l.at("max_model_stress");
-    if (w.samples > 0) {
-      w.max_stress.tau_eq = num(m.at("tau_eq"));
-      w.max_stress.tau_torsion = num(m.at("tau_torsion"));
-      w.max_stress.sigma_bending = num(m.at("sigma_bending"));
-      w.max_stress.coil = m.at("coil");
-      w.max_stress.alpha = num(m.at("alpha"));
-      w.max_stress.moments = Vec3(m.at("moments")[0], m.at("moments")[1], m.at("moments")[2]);
-    }
-    w.max_stress_pose = pose(m.at("pose"));
-  }
-  if (j.contains("checks")) e.checks = checks_from_json(j.at("checks"));
-  if (j.contains("vendor_checks")) e.vendor_checks = checks_from_json(j.at("vendor_checks"));
-  if (j.contains("tolerance")) e.tolerance = tolerance_from_json(j.at("tolerance"));
-  if (j.contains("figures")) {  // the figures kept beside the workspace (docs/FIGURES.md)
-    const auto& f = j.at("figures");
-    const auto& fe = j.contains("figure_errors") ? j.at("figure_errors") : nlohmann::json::object();
-    auto get = [&](const nlohmann::json& o, const char* k) { return o.contains(k) ? num(o.at(k)) : std::numeric_limits<double>::quiet_NaN(); };
-    e.mass = get(f, "mass");
-    e.stats.fJ_mean = get(f, "fJ_mean");
-    e.stats.fJ_mean_error = get(fe, "fJ_mean");
-    e.stats.fJ_p10 = get(f, "fJ_p10");
-    e.stats.theta_range = get(f, "theta_range");
-    e.stats.theta_range_error = get(fe, "theta_range");
-    e.stats.y_range = get(f, "y_range");
-    e.stats.y_range_error = get(fe, "y_range");
-  }
-  if (j.contains("timing_s")) e.timing_s = j.at("timing_s");  // results/1 files only (now in the run record)
-  return e;
-}
 
 nlohmann::json load_results(const std::string& file) {
   const nlohmann::json j = read_json_file(file);

@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

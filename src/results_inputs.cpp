@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "springopt/digest.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 
 namespace springopt {

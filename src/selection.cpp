@@ -7,57 +7,14 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "springopt/json_util.hpp"
 #include "springopt/types.hpp"
 
 namespace springopt {
 namespace {
 
-using nlohmann::json;
 using Kind = TieRule::Kind;
 
-/// A required string field that must be one of `choices` (JsonObject::choice is optional).
-std::string required_choice(const JsonObject& o, const char* key,
-                            std::initializer_list<const char*> choices) {
-  const std::string s = o.string(key);
-  std::string list;
-  for (const char* c : choices) {
-    if (s == c) return s;
-    list += (list.empty() ? "\"" : ", \"") + std::string(c) + "\"";
-  }
-  o.fail(key, "must be one of " + list);
-}
-
-const char* kind_name(Kind k) {
-  switch (k) {
-    case Kind::none: return "none";
-    case Kind::error_estimate: return "error_estimate";
-    case Kind::relative: return "relative";
-    case Kind::absolute: return "absolute";
-    case Kind::tolerance: return "tolerance";
-  }
-  return "none";
-}
-
 bool has_tolerance(Kind k) { return k == Kind::relative || k == Kind::absolute; }
-
-TieRule parse_tie(const JsonObject& t) {
-  t.allow_only({"kind", "value"});
-  const std::string kind = required_choice(t, "kind", {"none", "error_estimate", "relative", "absolute", "tolerance"});
-  TieRule tie;
-  tie.kind = kind == "error_estimate" ? Kind::error_estimate
-             : kind == "relative"     ? Kind::relative
-             : kind == "absolute"     ? Kind::absolute
-             : kind == "tolerance"    ? Kind::tolerance
-                                      : Kind::none;
-  if (has_tolerance(tie.kind)) {
-    tie.value = t.number("value");
-    if (!(tie.value >= 0.0)) t.fail("value", "must be >= 0");
-  } else if (t.has("value")) {
-    t.fail("value", "is allowed only when kind is \"relative\" or \"absolute\"");
-  }
-  return tie;
-}
 
 std::string format_number(double x) {
   std::ostringstream s;
@@ -121,10 +78,6 @@ void check_inputs(const SelectionRule& rule, const std::vector<std::vector<doubl
 
 }  // namespace
 
-TieRule parse_tie_rule(const json& j, const std::string& where, const std::string& path) {
-  return parse_tie(JsonObject(j, where, path));
-}
-
 std::string describe_tie(const TieRule& t) { return describe(t); }
 
 bool ties(const TieRule& t, double x, double y, double ex, double ey) {
@@ -143,50 +96,6 @@ bool ties(const TieRule& t, double x, double y, double ex, double ey) {
 
 bool overlaps(double a_lo, double a_hi, double b_lo, double b_hi) {
   return a_lo <= b_hi && b_lo <= a_hi;  // false when any is NaN
-}
-
-
-SelectionRule parse_selection(const json& j, const std::string& where, const std::string& path) {
-  const JsonObject o(j, where, path);
-  const std::string kind = required_choice(o, "rule", {"lexicographic", "knee", "compromise"});
-  if (kind != "lexicographic") {  // a front rule (docs/SELECTION.md)
-    o.allow_only({"rule", "front"});
-    SelectionRule rule;
-    rule.kind = kind == "knee" ? SelectionRule::Kind::knee : SelectionRule::Kind::compromise;
-    rule.epsilon_front = o.choice("front", {"exact", "epsilon"}, "exact") == "epsilon";
-    return rule;
-  }
-  o.allow_only({"rule", "criteria"});
-  const json& list = o.at("criteria");
-  if (!list.is_array())
-    throw InputError(input_error_message(where, o.path_of("criteria"), list, "must be an array of criteria"));
-  if (list.empty())
-    throw InputError(input_error_message(where, o.path_of("criteria"), list, "must hold at least one criterion"));
-  SelectionRule rule;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const JsonObject c(list[i], where, o.path_of("criteria") + "/" + std::to_string(i));
-    c.allow_only({"figure", "sense", "tie"});
-    Criterion cr;
-    cr.figure = c.string("figure");
-    if (cr.figure.empty()) c.fail("figure", "must be a non-empty figure name");
-    cr.maximise = required_choice(c, "sense", {"max", "min"}) == "max";
-    if (c.has("tie")) cr.tie = parse_tie(c.object("tie"));
-    rule.criteria.push_back(cr);
-  }
-  return rule;
-}
-
-json to_json(const SelectionRule& rule) {
-  if (rule.kind != SelectionRule::Kind::lexicographic)
-    return {{"rule", rule.kind == SelectionRule::Kind::knee ? "knee" : "compromise"},
-            {"front", rule.epsilon_front ? "epsilon" : "exact"}};
-  json criteria = json::array();
-  for (const Criterion& c : rule.criteria) {
-    json tie = {{"kind", kind_name(c.tie.kind)}};
-    if (has_tolerance(c.tie.kind)) tie["value"] = c.tie.value;
-    criteria.push_back({{"figure", c.figure}, {"sense", c.maximise ? "max" : "min"}, {"tie", tie}});
-  }
-  return {{"rule", "lexicographic"}, {"criteria", criteria}};
 }
 
 SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<double>>& values,

@@ -14,7 +14,7 @@
 
 #include "springopt/catalogue.hpp"
 #include "springopt/bounds.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/units.hpp"
 #include "stock_columns.hpp"
 

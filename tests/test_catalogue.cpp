@@ -16,7 +16,7 @@
 #include <unistd.h>
 
 #include "springopt/catalogue.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/material.hpp"
 #include "springopt/types.hpp"
 

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "test_support.hpp"
 
 namespace {

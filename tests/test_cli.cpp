@@ -17,9 +17,10 @@
 
 #include "springopt/digest.hpp"
 #include "springopt/evaluate.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/results.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

@@ -11,10 +11,11 @@
 
 #include "springopt/compact_rows.hpp"
 #include "springopt/figures.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/reasons.hpp"
 #include "springopt/results.hpp"
+#include "springopt/io/values.hpp"
 #include "test_support.hpp"
 
 using namespace springopt;

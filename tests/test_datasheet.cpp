@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "springopt/datasheet.hpp"
+#include "springopt/io/values.hpp"
 
 using namespace springopt;
 

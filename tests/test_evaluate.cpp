@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "springopt/evaluate.hpp"
+#include "springopt/io/values.hpp"
 #include "test_support.hpp"
 
 using namespace springopt;

@@ -8,7 +8,7 @@
 
 #include "paper_fixture.hpp"
 #include "springopt/figures.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
 #include "springopt/workspace_stats.hpp"
 #include "test_support.hpp"

@@ -13,7 +13,7 @@
 
 #include "springopt/bounds.hpp"
 #include "springopt/digest.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/results.hpp"
 #include "test_support.hpp"

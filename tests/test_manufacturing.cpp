@@ -18,6 +18,7 @@
 
 #include "paper_fixture.hpp"
 #include "springopt/manufacturing.hpp"
+#include "springopt/io/values.hpp"
 
 using namespace springopt;
 using springopt::testing::paper_choice;

@@ -11,7 +11,7 @@
 #include <tuple>
 #include <sys/wait.h>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/search.hpp"
 #include "test_support.hpp"

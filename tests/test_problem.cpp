@@ -13,9 +13,10 @@
 #include "test_support.hpp"
 #include <unistd.h>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

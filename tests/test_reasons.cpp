@@ -6,11 +6,12 @@
 
 #include <cmath>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/reasons.hpp"
 #include "springopt/results.hpp"
 #include "springopt/search.hpp"
 #include "springopt/verdict.hpp"
+#include "springopt/io/values.hpp"
 #include "test_support.hpp"
 
 using namespace springopt;

@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/report.hpp"
 
 namespace springopt {

@@ -25,7 +25,7 @@
 
 #include "springopt/catalogue.hpp"
 #include "springopt/evaluate.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/manufacturing.hpp"
 #include "springopt/pareto.hpp"
 #include "springopt/problem.hpp"
@@ -33,6 +33,7 @@
 #include "springopt/search.hpp"
 #include "springopt/selection.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

@@ -15,7 +15,7 @@
 
 #include "test_support.hpp"
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/search.hpp"
 

@@ -15,6 +15,7 @@
 
 #include "springopt/selection.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

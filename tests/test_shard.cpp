@@ -9,7 +9,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 
 namespace {
 

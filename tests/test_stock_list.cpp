@@ -19,6 +19,7 @@
 #include "springopt/material.hpp"
 #include "springopt/units.hpp"
 #include "springopt/vendor.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

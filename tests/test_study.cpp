@@ -21,7 +21,7 @@
 #include <set>
 
 #include "springopt/evaluate.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/search.hpp"
 

@@ -8,10 +8,11 @@
 #include <cmath>
 
 #include "springopt/evaluate.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
 #include "springopt/selection.hpp"
 #include "springopt/tolerance.hpp"
+#include "springopt/io/values.hpp"
 #include "test_support.hpp"
 
 using namespace springopt;

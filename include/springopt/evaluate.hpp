@@ -5,7 +5,6 @@
 #include <limits>
 #include <optional>
 
-#include <nlohmann/json.hpp>
 
 #include "springopt/problem.hpp"
 #include "springopt/workspace.hpp"
@@ -40,13 +39,5 @@ Evaluation evaluate_design(const Problem& p, const Design& d, const std::string&
 double spring_mass(const Problem& p, const Spring& s, int material_id,
                    std::optional<double> n_total = std::nullopt);
 
-/// {"design", "spring", "A_w", "A_w_error", "A_xy", "A_xy_error", "min_fJ",
-///  "min_fJ_pose": {"y", "theta"}, "poses_evaluated", "feasible_samples", "extremes", "timing_s",
-///  "figures": {name: value}, "figure_errors": {name: error, for figures that have one}}.
-/// Numbers that are undefined (empty workspace) are written as null.
-nlohmann::json to_json(const Evaluation& e);
-
-/// The figures of one pose: x, l, T, Kp, K, f, KJ, fJ, feasible, reason, …
-nlohmann::json pose_to_json(const PoseMechanics& pm, Reason reason);
 
 }  // namespace springopt

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "springopt/spring.hpp"
 #include "springopt/types.hpp"
@@ -34,13 +33,10 @@ struct CheckResult {
   std::string basis;     ///< one line: clause, formula and the numbers that went in
   bool advisory = false; ///< a fail is a warning (buckling of the shaft-guided spring)
 };
-const char* to_string(CheckResult::Status s);
 
 /// Names of all checks, in the order spring_checks() returns them.
 const std::vector<std::string>& check_names();
 
-/// {"name": {"value", "limit", "unit", "relation", "status", "basis", "advisory"}, ...}.
-nlohmann::json to_json(const std::vector<CheckResult>& checks);
 
 /// True when every check named in `required` has status pass. not_evaluable counts as
 /// failing (a requirement that cannot be shown is not met), and so does a failed advisory
@@ -54,7 +50,6 @@ enum class EndType {
   closed_ground,  ///< closed (squared) and ground ends: L_c = n_t d
   closed,         ///< closed, not ground: L_c = (n_t + 1.5) d
 };
-const char* to_string(EndType e);
 
 struct MakerOptions {
   EndType end_type = EndType::closed_ground;
@@ -74,13 +69,6 @@ struct MakerOptions {
 /// solid_stress (the stress at the solid length is allowed). docs/MANUFACTURABILITY.md §8.
 const std::vector<std::string>& default_constraint_checks();
 
-/// Parses the "checks" object: keys end_type ("closed_ground" | "closed"), end_coils,
-/// seat_factor, min_natural_frequency, required (array of check names), tensile_catalog;
-/// all optional. null (the key absent from the problem) gives the defaults. Throws
-/// InputError "WHERE: PATH/KEY: value V: RULE".
-MakerOptions parse_maker_options(const nlohmann::json& j, const std::string& where,
-                                 const std::string& path);
-nlohmann::json to_json(const MakerOptions& o);
 
 // ---- Tensile strength data (catalogs/tensile-strength.json) ----------------------------
 
@@ -115,10 +103,6 @@ struct TensileTable {
   const TensileEntry* find(int material_id) const;  ///< nullptr if absent
 };
 
-/// Validates {"format": "springopt-tensile-strength/1", "description"?, "materials": [...]}.
-TensileTable parse_tensile_strength(const nlohmann::json& doc, const std::string& where);
-TensileTable load_tensile_strength(const std::string& file);
-nlohmann::json to_json(const TensileTable& t);
 
 /// R_m of wire of diameter d [m] from an entry, in Pa; nullopt when the entry has no data
 /// or d lies outside the tabulated diameters (no extrapolation). `why` (optional) receives
@@ -176,7 +160,6 @@ void accumulate(WorkspaceLoads* loads, const Spring& s, const PoseMechanics& pm)
 /// An observer for analyse_workspace() that accumulates into *loads (which must outlive it;
 /// the spring is copied).
 FeasibleObserver make_loads_observer(const Spring& s, WorkspaceLoads* loads);
-nlohmann::json to_json(const WorkspaceLoads& w);
 
 // ---- The checks ------------------------------------------------------------------------
 

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
 
 namespace springopt {

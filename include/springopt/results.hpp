@@ -41,8 +41,6 @@ std::string results_summary(const nlohmann::json& results, const nlohmann::json&
 /// "n=10,material=4,R=0.015,r=0.0015[,H0=…][ (part P)]" of a design object.
 std::string design_text(const nlohmann::json& design);
 
-/// Reads an Evaluation back from its JSON form (as written in "designs").
-Evaluation evaluation_from_json(const nlohmann::json& j);
 
 /// Loads a results file and checks its format and version and then, by validate_results,
 /// every key a reader uses (InputError otherwise).

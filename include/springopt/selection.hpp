@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 namespace springopt {
 
@@ -47,25 +46,12 @@ struct SelectionRule {
   std::vector<Criterion> criteria;
 };
 
-/// Parses and validates the "selection" object `j` found in file `where` at JSON pointer
-/// `path` (e.g. "/selection"). A front rule is {"rule": "knee" | "compromise", "front"?:
-/// "exact" | "epsilon"}. Otherwise keys: "rule" (required, "lexicographic"), "criteria"
-/// (required, non-empty array); each criterion: "figure" (required, non-empty string),
-/// "sense" (required, "max" | "min"), "tie" (optional, default {"kind": "none"}) with
-/// "kind" (required) and "value" (required for relative/absolute, finite and >= 0;
-/// forbidden otherwise). Unknown keys are rejected. Throws InputError with the message
-/// "WHERE: PATH: value V: RULE".
-SelectionRule parse_selection(const nlohmann::json& j, const std::string& where,
-                              const std::string& path);
 
 /// Whether value x (error estimate ex) ties with value y (error ey) under rule t. Equal
 /// values always tie; NaN ties only with NaN. A `tolerance` rule needs intervals: here it
 /// ties equal values only (use overlaps()).
 bool ties(const TieRule& t, double x, double y, double ex, double ey);
 
-/// Parses one "tie" object (keys and rules as in a criterion's "tie") found in `where` at
-/// JSON path `path`. Throws InputError.
-TieRule parse_tie_rule(const nlohmann::json& j, const std::string& where, const std::string& path);
 
 /// The rule in words, e.g. "within the error estimates (|a - b| <= err_a + err_b)".
 std::string describe_tie(const TieRule& t);
@@ -74,8 +60,6 @@ std::string describe_tie(const TieRule& t);
 /// any bound is NaN.
 bool overlaps(double a_lo, double a_hi, double b_lo, double b_hi);
 
-/// The JSON form of `rule`; parse_selection(to_json(rule), ...) gives `rule` back.
-nlohmann::json to_json(const SelectionRule& rule);
 
 /// The outcome of select(). A default-constructed result says so in `explanation` and
 /// has no sets and `selected` = npos, so it cannot pass for a real one.

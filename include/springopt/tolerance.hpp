@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "springopt/joint.hpp"
 #include "springopt/spring.hpp"
@@ -46,13 +45,6 @@ struct ToleranceSpec {
   ToleranceTables tables;
 };
 
-/// Parses the "tolerances" object `j` of file `where` (JSON path `path`); the catalogue is
-/// resolved against `base_dir`. Throws InputError naming file, path, value and rule.
-ToleranceSpec parse_tolerances(const nlohmann::json& j, const std::string& where, const std::string& path,
-                               const std::string& base_dir);
-
-/// Loads a tolerances catalogue (format "springopt-tolerances/1"). Throws InputError.
-ToleranceTables load_tolerance_tables(const std::string& file);
 
 /// Half-widths of one spring's tolerance box: ±dD on D = 2R, ±dd on d = 2r, ±dL0 on the
 /// free height H0 [m], and ±rate (relative) on every stiffness of the spring (E and G
@@ -97,7 +89,5 @@ ToleranceResult tolerance_intervals(const Joint& j, const Limits& lim, const Spr
                                     const WorkspaceOptions& wopt, const Spring& s,
                                     const WorkspaceResult& nominal, const ToleranceSpec& spec);
 
-nlohmann::json to_json(const ToleranceResult& t);
-ToleranceResult tolerance_from_json(const nlohmann::json& j);
 
 }  // namespace springopt

@@ -6,7 +6,7 @@
 
 #include "args.hpp"
 #include "springopt/expect.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/run_record.hpp"
 

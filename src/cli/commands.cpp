@@ -10,11 +10,12 @@
 #include "args.hpp"
 #include "springopt/datasheet.hpp"
 #include "springopt/evaluate.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/results.hpp"
 #include "springopt/run_record.hpp"
 #include "springopt/search.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt::cli {
 

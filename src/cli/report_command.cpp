@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "args.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/output_file.hpp"
 #include "springopt/report.hpp"
 #include "springopt/results.hpp"

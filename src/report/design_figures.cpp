@@ -16,6 +16,7 @@
 #include "springopt/joint.hpp"
 #include "springopt/results.hpp"
 #include "springopt/workspace.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt::report_detail {
 namespace {

@@ -7,9 +7,10 @@
 #include "internal.hpp"
 #include "springopt/bounds.hpp"
 #include "springopt/front_selection.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/nsga2_search.hpp"
 #include "springopt/reasons.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {
@@ -138,9 +139,7 @@ SearchSpec parse_search(const Problem& p) {
     s.continuous.r_lo = r[0], s.continuous.r_hi = r[1];
     s.continuous.snap = parse_series_ref(sp, "snap_series", base, &s.space_source);
   }
-  const std::string method = so.choice("method", {"enumerate", "staged", "nlopt", "nsga2"}, "enumerate");
-  s.method = method == "staged" ? Method::staged : method == "nlopt" ? Method::nlopt
-           : method == "nsga2" ? Method::nsga2 : Method::enumerate;
+  s.method = io::read_enum(so, "method", io::kMethods, Method::enumerate);
   parse_nsga2(so, &s);  // nsga2_search.hpp
   if ((s.method == Method::nlopt) != (s.kind == SpaceKind::continuous))
     so.fail("method", "\"nlopt\" goes with a continuous space, and a continuous space needs \"nlopt\"");

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/search.hpp"
 

@@ -1,4 +1,4 @@
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -7,7 +7,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
 
 namespace springopt {

@@ -1,0 +1,149 @@
+// An Evaluation's JSON form (docs/RESULTS-FORMAT.md, "designs"), and one pose's figures.
+#include "springopt/io/evaluation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "springopt/figures.hpp"
+#include "springopt/io/json_util.hpp"
+#include "springopt/io/manufacturing.hpp"
+#include "springopt/problem.hpp"
+#include "springopt/io/tolerance.hpp"
+
+namespace springopt {
+namespace {
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+template <class M>
+nlohmann::json rows(const M& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int j = 0; j < m.cols(); ++j) row.push_back(number_or_null(m(i, j)));
+    out.push_back(row);
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Evaluation& e) {
+  const WorkspaceResult& w = e.workspace;
+  nlohmann::json j;
+  j["design"] = to_json(e.design);
+  j["spring"] = {{"n", whole_or_number(e.spring.n)}, {"R", e.spring.R}, {"r", e.spring.r},
+                 {"E", e.spring.E}, {"G", e.spring.G}, {"H0", e.spring.H0}};
+  j["A_w"] = w.A_w;
+  j["A_w_error"] = w.A_w_error;
+  j["A_xy"] = w.A_xy;
+  j["A_xy_error"] = w.A_xy_error;
+  j["min_fJ"] = number_or_null(w.min_fJ);
+  j["min_fJ_pose"] = {{"y", number_or_null(w.min_fJ_pose.y)},
+                      {"theta", number_or_null(w.min_fJ_pose.theta)}};
+  j["poses_evaluated"] = w.poses_evaluated;
+  j["feasible_samples"] = w.feasible_samples;
+  j["refinement"] = {{"limit", w.refinement_limit()},
+                     {"A_w_tol", w.A_w_tol},
+                     {"y_root_tol", w.y_root_tol},
+                     {"sections", w.sections_evaluated},
+                     {"panels", {w.panels_at_tolerance, w.panels_at_floor, w.panels_at_depth, w.panels_at_budget}}};
+  j["extremes"] = {{"y_feasible_min", number_or_null(w.y_feasible_min)},
+                   {"max_compression_force", number_or_null(w.max_compression_force)},
+                   {"max_tension", number_or_null(w.max_tension)}};
+  j["loads"] = to_json(e.loads);
+  j["checks"] = to_json(e.checks);
+  if (e.tolerance) j["tolerance"] = to_json(*e.tolerance);
+  if (!e.vendor_checks.empty()) j["vendor_checks"] = to_json(e.vendor_checks);
+  j["timing_s"] = e.timing_s;
+  nlohmann::json figs = nlohmann::json::object(), errs = nlohmann::json::object();
+  for (const FigureDef& f : figure_table()) {
+    figs[f.name] = number_or_null(f.value(e));
+    if (f.error) errs[f.name] = number_or_null(f.error(e));
+  }
+  j["figures"] = figs;
+  j["figure_errors"] = errs;
+  return j;
+}
+
+nlohmann::json pose_to_json(const PoseMechanics& pm, Reason reason) {
+  nlohmann::json j;
+  j["y"] = pm.kin.pose.y;
+  j["theta"] = pm.kin.pose.theta;
+  j["x"] = pm.kin.x;
+  j["l"] = {pm.kin.l[0], pm.kin.l[1]};
+  j["T"] = {number_or_null(pm.T.x()), number_or_null(pm.T.y())};
+  j["singular"] = pm.kin.singular;
+  j["spring_force"] = {{"f_y", pm.f.x()}, {"f_x", pm.f.y()}, {"m", pm.f.z()}};
+  j["Kp"] = rows(pm.Kp);
+  j["K"] = rows(pm.K);
+  j["f"] = pm.spring.f;
+  j["k_t"] = pm.spring.k_t;
+  j["k_r"] = pm.spring.k_r;
+  j["KJ"] = pm.has_joint_stiffness ? rows(pm.KJ) : nlohmann::json();
+  j["fJ"] = pm.has_joint_stiffness ? number_or_null(pm.joint.f) : nlohmann::json();
+  j["k_Jt"] = pm.has_joint_stiffness ? number_or_null(pm.joint.k_t) : nlohmann::json();
+  j["k_Jr"] = pm.has_joint_stiffness ? number_or_null(pm.joint.k_r) : nlohmann::json();
+  j["feasible"] = reason == Reason::feasible;
+  j["reason"] = to_string(reason);
+  return j;
+}
+
+Evaluation evaluation_from_json(const nlohmann::json& j) {
+  Evaluation e;
+  const auto& d = j.at("design");
+  e.design.n = d.at("n");
+  e.design.material = d.at("material");
+  e.design.R = d.at("R");
+  e.design.r = d.at("r");
+  if (d.contains("H0")) e.design.H0 = d.at("H0").get<double>();
+  if (d.contains("part")) e.design.part = d.at("part").get<std::string>();
+  if (d.contains("vendor")) e.design.vendor = std::make_shared<VendorData>(vendor_from_json(d.at("vendor"), "results"));
+  const auto& sp = j.at("spring");
+  e.spring = Spring{sp.at("n"), sp.at("R"), sp.at("r"), sp.at("E"), sp.at("G"), sp.at("H0")};
+  auto num = [](const nlohmann::json& v) { return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>(); };
+  WorkspaceResult& w = e.workspace;
+  w.A_w = j.at("A_w");
+  w.A_w_error = j.at("A_w_error");
+  w.A_xy = j.at("A_xy");
+  w.A_xy_error = j.at("A_xy_error");
+  w.min_fJ = num(j.at("min_fJ"));
+  if (j.contains("min_fJ_pose")) w.min_fJ_pose = {num(j.at("min_fJ_pose").at("y")), num(j.at("min_fJ_pose").at("theta"))};
+  // A compact row (compact_rows.hpp) has no pose, cost or samples: NaN and 0 as for no workspace.
+  if (j.contains("poses_evaluated")) w.poses_evaluated = j.at("poses_evaluated");
+  if (j.contains("feasible_samples")) w.feasible_samples = j.at("feasible_samples");
+  if (j.contains("refinement")) {  // written since issue 13 (optional in older files)
+    const auto& rf = j.at("refinement");
+    w.A_w_tol = rf.at("A_w_tol");
+    w.y_root_tol = rf.at("y_root_tol");
+    w.sections_evaluated = rf.at("sections");
+    const auto& pn = rf.at("panels");
+    w.panels_at_tolerance = pn.at(0), w.panels_at_floor = pn.at(1), w.panels_at_depth = pn.at(2), w.panels_at_budget = pn.at(3);
+  }
+  w.y_feasible_min = num(j.at("extremes").at("y_feasible_min"));
+  w.max_compression_force = num(j.at("extremes").at("max_compression_force"));
+  w.max_tension = num(j.at("extremes").at("max_tension"));
+  if (d.contains("Rm")) e.design.Rm = d.at("Rm").get<double>();
+  if (j.contains("loads")) e.loads = loads_from_json(j.at("loads"));
+  if (j.contains("checks")) e.checks = checks_from_json(j.at("checks"));
+  if (j.contains("vendor_checks")) e.vendor_checks = checks_from_json(j.at("vendor_checks"));
+  if (j.contains("tolerance")) e.tolerance = tolerance_from_json(j.at("tolerance"));
+  if (j.contains("figures")) {  // the figures kept beside the workspace (docs/FIGURES.md)
+    const auto& f = j.at("figures");
+    const auto& fe = j.contains("figure_errors") ? j.at("figure_errors") : nlohmann::json::object();
+    auto get = [&](const nlohmann::json& o, const char* k) { return o.contains(k) ? num(o.at(k)) : std::numeric_limits<double>::quiet_NaN(); };
+    e.mass = get(f, "mass");
+    e.stats.fJ_mean = get(f, "fJ_mean");
+    e.stats.fJ_mean_error = get(fe, "fJ_mean");
+    e.stats.fJ_p10 = get(f, "fJ_p10");
+    e.stats.theta_range = get(f, "theta_range");
+    e.stats.theta_range_error = get(fe, "theta_range");
+    e.stats.y_range = get(f, "y_range");
+    e.stats.y_range_error = get(fe, "y_range");
+  }
+  if (j.contains("timing_s")) e.timing_s = j.at("timing_s");  // results/1 files only (now in the run record)
+  return e;
+}
+
+}  // namespace springopt

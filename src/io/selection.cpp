@@ -1,0 +1,82 @@
+// The selection rule's JSON form: parse_selection, parse_tie_rule and to_json(SelectionRule).
+#include "springopt/io/selection.hpp"
+
+#include "springopt/io/enums.hpp"
+#include "springopt/io/json_util.hpp"
+#include "springopt/types.hpp"
+
+namespace springopt {
+namespace {
+
+using nlohmann::json;
+using Kind = TieRule::Kind;
+
+bool has_tolerance(Kind k) { return k == Kind::relative || k == Kind::absolute; }
+
+TieRule parse_tie(const JsonObject& t) {
+  t.allow_only({"kind", "value"});
+  TieRule tie;
+  tie.kind = io::read_enum(t, "kind", io::kTieKinds);
+  if (has_tolerance(tie.kind)) {
+    tie.value = t.number("value");
+    if (!(tie.value >= 0.0)) t.fail("value", "must be >= 0");
+  } else if (t.has("value")) {
+    t.fail("value", "is allowed only when kind is \"relative\" or \"absolute\"");
+  }
+  return tie;
+}
+
+/// "max" (true) or "min" (false), required.
+bool read_sense(const JsonObject& c) {
+  const std::string s = c.string("sense");
+  if (s != "max" && s != "min") c.fail("sense", "must be one of \"max\", \"min\"");
+  return s == "max";
+}
+
+}  // namespace
+
+TieRule parse_tie_rule(const json& j, const std::string& where, const std::string& path) {
+  return parse_tie(JsonObject(j, where, path));
+}
+
+SelectionRule parse_selection(const json& j, const std::string& where, const std::string& path) {
+  const JsonObject o(j, where, path);
+  SelectionRule rule;
+  rule.kind = io::read_enum(o, "rule", io::kSelectionKinds);
+  if (rule.kind != SelectionRule::Kind::lexicographic) {  // a front rule (docs/SELECTION.md)
+    o.allow_only({"rule", "front"});
+    rule.epsilon_front = o.choice("front", {"exact", "epsilon"}, "exact") == "epsilon";
+    return rule;
+  }
+  o.allow_only({"rule", "criteria"});
+  const json& list = o.at("criteria");
+  if (!list.is_array())
+    throw InputError(input_error_message(where, o.path_of("criteria"), list, "must be an array of criteria"));
+  if (list.empty())
+    throw InputError(input_error_message(where, o.path_of("criteria"), list, "must hold at least one criterion"));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const JsonObject c(list[i], where, o.path_of("criteria") + "/" + std::to_string(i));
+    c.allow_only({"figure", "sense", "tie"});
+    Criterion cr;
+    cr.figure = c.string("figure");
+    if (cr.figure.empty()) c.fail("figure", "must be a non-empty figure name");
+    cr.maximise = read_sense(c);
+    if (c.has("tie")) cr.tie = parse_tie(c.object("tie"));
+    rule.criteria.push_back(cr);
+  }
+  return rule;
+}
+
+json to_json(const SelectionRule& rule) {
+  if (rule.kind != SelectionRule::Kind::lexicographic)
+    return {{"rule", io::name_of(io::kSelectionKinds, rule.kind)}, {"front", rule.epsilon_front ? "epsilon" : "exact"}};
+  json criteria = json::array();
+  for (const Criterion& c : rule.criteria) {
+    json tie = {{"kind", io::name_of(io::kTieKinds, c.tie.kind)}};
+    if (has_tolerance(c.tie.kind)) tie["value"] = c.tie.value;
+    criteria.push_back({{"figure", c.figure}, {"sense", c.maximise ? "max" : "min"}, {"tie", tie}});
+  }
+  return {{"rule", "lexicographic"}, {"criteria", criteria}};
+}
+
+}  // namespace springopt

@@ -1,0 +1,148 @@
+// The tolerance block of a problem file, the tolerances catalogue, and a ToleranceResult's
+// JSON form (docs/TOLERANCES.md).
+#include "springopt/io/tolerance.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "springopt/io/enums.hpp"
+#include "springopt/io/json_util.hpp"
+
+namespace springopt {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::array<double, 2> pair_of(const JsonObject& o, const char* key) {
+  const nlohmann::json& v = o.at(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() || !(v[0].get<double>() < v[1].get<double>()))
+    o.fail(key, "must be [lower, upper] with lower < upper");
+  return {v[0].get<double>(), v[1].get<double>()};
+}
+template <std::size_t N>
+std::array<double, N> numbers_of(const JsonObject& o, const char* key) {
+  const nlohmann::json& v = o.at(key);
+  if (!v.is_array() || v.size() != N) o.fail(key, "must be an array of " + std::to_string(N) + " numbers");
+  std::array<double, N> out{};
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!v[i].is_number() || !(v[i].get<double>() > 0.0)) o.fail(key, "each entry must be a number > 0");
+    out[i] = v[i].get<double>();
+  }
+  return out;
+}
+std::vector<std::array<double, 2>> columns_of(const JsonObject& o, std::size_t n) {
+  const nlohmann::json& v = o.at("w_columns");
+  if (!v.is_array() || v.size() != n) o.fail("w_columns", "must hold " + std::to_string(n) + " [lower, upper] bands");
+  std::vector<std::array<double, 2>> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!v[i].is_array() || v[i].size() != 2 || !v[i][0].is_number() || !v[i][1].is_number())
+      o.fail("w_columns", "each band must be [lower, upper]");
+    out.push_back({v[i][0].get<double>(), v[i][1].get<double>()});
+  }
+  return out;
+}
+
+nlohmann::json interval_json(const FigureInterval& f) {
+  auto n = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+  return {{"lo", n(f.lo)}, {"hi", n(f.hi)}, {"error", f.error}};
+}
+FigureInterval interval_from(const nlohmann::json& j) {
+  auto n = [](const nlohmann::json& v) { return v.is_null() ? kNaN : v.get<double>(); };
+  return {n(j.at("lo")), n(j.at("hi")), n(j.at("error"))};  // NaN is written as null
+}
+
+}  // namespace
+
+ToleranceTables load_tolerance_tables(const std::string& file) {
+  const nlohmann::json doc = read_json_file(file);
+  const JsonObject root(doc, file, "");
+  root.allow_only({"format", "description", "grades", "mean_diameter", "free_length", "quality_factor", "rate", "wire_diameter"});
+  if (root.string("format") != "springopt-tolerances/1") root.fail("format", "must be \"springopt-tolerances/1\"");
+  ToleranceTables t;
+  t.source = file;
+  {
+    const JsonObject md = root.object("mean_diameter");
+    t.d_w_columns = columns_of(md, 3);
+    const nlohmann::json& rows = md.at("rows");
+    if (!rows.is_array() || rows.empty()) md.fail("rows", "must be a non-empty array");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const JsonObject r(rows[i], file, md.path_of("rows") + "/" + std::to_string(i));
+      const auto D = pair_of(r, "D");
+      const JsonObject g = r.object("grade");
+      ToleranceTables::DRow row{D[0], D[1], r.has("confirmed") && r.at("confirmed") == true, {}};
+      for (int k = 0; k < 3; ++k) row.grade[k] = numbers_of<3>(g, std::to_string(k + 1).c_str());
+      t.d_rows.push_back(row);
+    }
+  }
+  {
+    const JsonObject fl = root.object("free_length");
+    t.l0_w_columns = columns_of(fl, 2);
+    const nlohmann::json& rows = fl.at("rows");
+    if (!rows.is_array() || rows.empty()) fl.fail("rows", "must be a non-empty array");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const JsonObject r(rows[i], file, fl.path_of("rows") + "/" + std::to_string(i));
+      const auto L = pair_of(r, "L0");
+      t.l0_rows.push_back({L[0], L[1], numbers_of<2>(r, "grade2")});
+    }
+    t.l0_beyond_fraction = fl.positive("beyond_last_row_fraction");
+  }
+  {
+    const JsonObject q = root.object("quality_factor").object("grade");
+    for (int k = 0; k < 3; ++k) t.quality_factor[k] = q.positive(std::to_string(k + 1).c_str());
+  }
+  t.rate_grade2 = root.object("rate").positive("grade2_relative");
+  {
+    const JsonObject wd = root.object("wire_diameter");
+    const nlohmann::json& rows = wd.at("rows");
+    if (!rows.is_array() || rows.empty()) wd.fail("rows", "must be a non-empty array");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const JsonObject r(rows[i], file, wd.path_of("rows") + "/" + std::to_string(i));
+      const auto d = pair_of(r, "d");
+      t.wire_rows.push_back({d[0], d[1], r.positive("tol")});
+    }
+  }
+  return t;
+}
+
+ToleranceSpec parse_tolerances(const nlohmann::json& j, const std::string& where, const std::string& path,
+                               const std::string& base_dir) {
+  const JsonObject o(j, where, path);
+  o.allow_only({"grade", "method", "catalog"});
+  ToleranceSpec s;
+  s.grade = o.integer("grade", 2);
+  if (s.grade < 1 || s.grade > 3) o.fail("grade", "must be 1, 2 or 3 (EN 15800 tolerance grades)");
+  s.method = io::read_enum(o, "method", io::kToleranceMethods, ToleranceMethod::sensitivity);
+  const std::string name = o.string("catalog", "../catalogs/tolerances-en15800.json");
+  const std::filesystem::path f(name);
+  const std::string file = f.is_absolute() ? name : (std::filesystem::path(base_dir) / f).string();
+  if (!std::filesystem::is_regular_file(file)) o.fail("catalog", "cannot open tolerances catalogue " + file);
+  s.tables = load_tolerance_tables(file);
+  return s;
+}
+
+nlohmann::json to_json(const ToleranceResult& t) {
+  return {{"grade", t.grade},
+          {"method", io::name_of(io::kToleranceMethods, t.method)},
+          {"evaluations", t.evaluations},
+          {"box", {{"dD", t.box.dD}, {"dd", t.box.dd}, {"dL0", t.box.dL0}, {"rate", t.box.rate},
+                   {"extrapolated", t.box.extrapolated}}},
+          {"A_w", interval_json(t.A_w)},
+          {"A_xy", interval_json(t.A_xy)},
+          {"min_fJ", interval_json(t.min_fJ)}};
+}
+
+ToleranceResult tolerance_from_json(const nlohmann::json& j) {
+  ToleranceResult t;
+  t.grade = j.at("grade");
+  t.method = io::value_of(io::kToleranceMethods, j.at("method").get<std::string>()).value_or(ToleranceMethod::sensitivity);
+  t.evaluations = j.at("evaluations");
+  const auto& b = j.at("box");
+  t.box = {b.at("dD"), b.at("dd"), b.at("dL0"), b.at("rate"), b.at("extrapolated")};
+  t.A_w = interval_from(j.at("A_w"));
+  t.A_xy = interval_from(j.at("A_xy"));
+  t.min_fJ = interval_from(j.at("min_fJ"));
+  return t;
+}
+
+}  // namespace springopt

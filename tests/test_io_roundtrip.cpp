@@ -1,0 +1,182 @@
+// The io layer's pairs: every value type written by to_json and read back by its reader
+// gives the same value (and the same JSON again), and every enum table names each value
+// once and reads each name back to its value. A writer and a reader that disagree on a
+// key, an enum name, a null for NaN or a field left out fail here.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "springopt/evaluate.hpp"
+#include "springopt/io/values.hpp"
+#include "springopt/problem.hpp"
+
+namespace springopt {
+namespace {
+
+using nlohmann::json;
+const std::string kSource = SPRINGOPT_SOURCE_DIR;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+template <class E, std::size_t N>
+void expect_table_is_a_bijection(const io::EnumTable<E, N>& table) {
+  std::set<std::string> names;
+  for (const auto& row : table) {
+    EXPECT_TRUE(names.insert(row.name).second) << "name given twice: " << row.name;
+    EXPECT_EQ(io::value_of(table, io::name_of(table, row.value)), row.value) << row.name;
+    EXPECT_STREQ(io::name_of(table, *io::value_of(table, row.name)), row.name);
+  }
+  EXPECT_FALSE(io::value_of(table, "no such name").has_value());
+}
+
+TEST(IoRoundTrip, EveryEnumTableNamesEachValueOnceBothWays) {
+  expect_table_is_a_bijection(io::kSpaceKinds);
+  expect_table_is_a_bijection(io::kMethods);
+  expect_table_is_a_bijection(io::kDxForms);
+  expect_table_is_a_bijection(io::kCoilIntegrals);
+  expect_table_is_a_bijection(io::kCheckStatuses);
+  expect_table_is_a_bijection(io::kEndTypes);
+  expect_table_is_a_bijection(io::kToleranceMethods);
+  expect_table_is_a_bijection(io::kTieKinds);
+  expect_table_is_a_bijection(io::kSelectionKinds);
+}
+
+TEST(IoRoundTrip, AnEnumNameOutsideItsTableIsRefusedWithTheList) {
+  const json j = {{"method", "newton"}};
+  const JsonObject o(j, "f.json", "/tolerances");
+  try {
+    io::read_enum(o, "method", io::kToleranceMethods, ToleranceMethod::sensitivity);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "f.json: /tolerances/method: value \"newton\": must be one of \"sensitivity\", \"corners\"");
+  }
+}
+
+TEST(IoRoundTrip, SelectionRule) {
+  SelectionRule lex;
+  lex.criteria = {{"A_w", true, {TieRule::Kind::error_estimate, 0.0}},
+                  {"min_fJ", false, {TieRule::Kind::relative, 0.25}},
+                  {"mass", true, {TieRule::Kind::absolute, 1e-3}},
+                  {"fJ_mean", true, {TieRule::Kind::tolerance, 0.0}},
+                  {"y_range", false, {TieRule::Kind::none, 0.0}}};
+  SelectionRule knee;
+  knee.kind = SelectionRule::Kind::knee;
+  knee.epsilon_front = true;
+  SelectionRule comp;
+  comp.kind = SelectionRule::Kind::compromise;
+  for (const SelectionRule& r : {lex, knee, comp}) {
+    const SelectionRule back = parse_selection(to_json(r), "rt", "/selection");
+    EXPECT_EQ(back.kind, r.kind);
+    EXPECT_EQ(back.epsilon_front, r.epsilon_front);
+    ASSERT_EQ(back.criteria.size(), r.criteria.size());
+    for (std::size_t i = 0; i < r.criteria.size(); ++i) {
+      EXPECT_EQ(back.criteria[i].figure, r.criteria[i].figure);
+      EXPECT_EQ(back.criteria[i].maximise, r.criteria[i].maximise);
+      EXPECT_EQ(back.criteria[i].tie.kind, r.criteria[i].tie.kind);
+      EXPECT_EQ(back.criteria[i].tie.value, r.criteria[i].tie.value);
+    }
+    EXPECT_EQ(to_json(back), to_json(r));
+  }
+}
+
+TEST(IoRoundTrip, ToleranceResultKeepsNaNBounds) {
+  ToleranceResult t;
+  t.grade = 3;
+  t.method = ToleranceMethod::corners;
+  t.box = {1e-4, 2e-5, 3e-3, 0.015, "mean_diameter"};
+  t.evaluations = 16;
+  t.A_w = {0.03, 0.04, 1e-9};
+  t.A_xy = {1e-3, 2e-3, 0.0};
+  t.min_fJ = {kNaN, kNaN, 0.0};
+  const ToleranceResult b = tolerance_from_json(to_json(t));
+  EXPECT_EQ(b.grade, 3);
+  EXPECT_EQ(b.method, ToleranceMethod::corners);
+  EXPECT_EQ(b.evaluations, 16);
+  EXPECT_EQ(b.box.dD, t.box.dD);
+  EXPECT_EQ(b.box.extrapolated, "mean_diameter");
+  EXPECT_EQ(b.A_w.lo, 0.03);
+  EXPECT_EQ(b.A_w.hi, 0.04);
+  EXPECT_EQ(b.A_w.error, 1e-9);
+  EXPECT_TRUE(std::isnan(b.min_fJ.lo) && std::isnan(b.min_fJ.hi));
+  EXPECT_EQ(to_json(b), to_json(t));
+}
+
+TEST(IoRoundTrip, CheckResults) {
+  CheckResult a{"solid_length", 0.02, 0.014, "m", ">=", CheckResult::Status::pass, "EN 13906-1", false};
+  CheckResult b{"buckling", kNaN, kNaN, "m", "<=", CheckResult::Status::not_evaluable, "no data", true};
+  CheckResult c{"pitch", 1.0, 2.0, "1", "<", CheckResult::Status::fail, "", false};
+  const std::vector<CheckResult> checks = {a, b, c};
+  const std::vector<CheckResult> back = checks_from_json(to_json(checks));
+  ASSERT_EQ(back.size(), 3u);
+  for (const CheckResult& x : checks) {
+    const auto it = std::find_if(back.begin(), back.end(), [&](const CheckResult& y) { return y.name == x.name; });
+    ASSERT_NE(it, back.end()) << x.name;
+    EXPECT_EQ(it->status, x.status);
+    EXPECT_EQ(it->unit, x.unit);
+    EXPECT_EQ(it->relation, x.relation);
+    EXPECT_EQ(it->basis, x.basis);
+    EXPECT_EQ(it->advisory, x.advisory);
+    EXPECT_EQ(std::isnan(it->value), std::isnan(x.value));
+    if (!std::isnan(x.value)) EXPECT_EQ(it->value, x.value);
+  }
+  EXPECT_EQ(to_json(back), to_json(checks));
+}
+
+TEST(IoRoundTrip, MakerOptions) {
+  MakerOptions o;
+  o.end_type = EndType::closed;
+  o.end_coils = 1.5;
+  o.seat_factor = 0.7;
+  o.min_natural_frequency = 12.0;
+  o.required = {"solid_length", "pitch"};
+  o.tensile_catalog = "../catalogs/tensile-strength.json";
+  o.default_constraints = false;
+  const MakerOptions b = parse_maker_options(to_json(o), "rt", "/checks");
+  EXPECT_EQ(b.end_type, EndType::closed);
+  EXPECT_EQ(b.end_coils, 1.5);
+  EXPECT_EQ(b.seat_factor, 0.7);
+  EXPECT_EQ(b.min_natural_frequency, 12.0);
+  EXPECT_EQ(b.required, o.required);
+  EXPECT_EQ(b.tensile_catalog, o.tensile_catalog);
+  EXPECT_EQ(b.default_constraints, false);
+  EXPECT_EQ(to_json(b), to_json(o));
+}
+
+TEST(IoRoundTrip, TensileTableOfTheShippedCatalogue) {
+  const TensileTable t = load_tensile_strength(kSource + "/catalogs/tensile-strength.json");
+  ASSERT_FALSE(t.materials.empty());
+  const TensileTable b = parse_tensile_strength(to_json(t), "rt");
+  ASSERT_EQ(b.materials.size(), t.materials.size());
+  for (std::size_t i = 0; i < t.materials.size(); ++i) {
+    EXPECT_EQ(b.materials[i].material_id, t.materials[i].material_id);
+    EXPECT_EQ(b.materials[i].kind, t.materials[i].kind);
+    EXPECT_EQ(b.materials[i].points.size(), t.materials[i].points.size());
+    EXPECT_EQ(b.materials[i].ranges.size(), t.materials[i].ranges.size());
+    EXPECT_EQ(b.materials[i].density, t.materials[i].density);
+  }
+  EXPECT_EQ(to_json(b), to_json(t));
+}
+
+// An evaluation of the paper's design in the shipped problem: its workspace loads, checks
+// and figures, written and read back, write the same JSON again.
+TEST(IoRoundTrip, EvaluationAndWorkspaceLoads) {
+  const Problem p = load_problem(kSource + "/problems/zhang2020.json");
+  ASSERT_TRUE(p.design.has_value());
+  const Evaluation e = evaluate_design(p, *p.design);
+  ASSERT_GT(e.loads.samples, 0);
+  const json j = to_json(e);
+  const Evaluation back = evaluation_from_json(j);
+  EXPECT_EQ(back.workspace.A_w, e.workspace.A_w);
+  EXPECT_EQ(back.workspace.min_fJ, e.workspace.min_fJ);
+  EXPECT_EQ(back.loads.samples, e.loads.samples);
+  EXPECT_EQ(back.loads.max_stress.tau_eq, e.loads.max_stress.tau_eq);
+  EXPECT_EQ(back.checks.size(), e.checks.size());
+  EXPECT_EQ(to_json(back.loads), to_json(e.loads));
+  EXPECT_EQ(to_json(back), j);
+}
+
+}  // namespace
+}  // namespace springopt
