@@ -160,6 +160,7 @@ if(SPRINGOPT_BUILD_TESTS)
       ":Report.AResultWithoutAdmissibleDesignsStillGetsItsStageFigures"
       ":FastPath.SmallProductGivesTheSameFrontAndOptimalSet"
       ":Shard.GnuParallelShardsMergeToTheOneProcessResult"
+      ":Cli/Golden.OutputIsTheSnapshotOfMain/report_zhang2020"
       ":Hostile.*")
   string(REPLACE ";" "" SPRINGOPT_SLOW_TESTS "${SPRINGOPT_SLOW_TESTS}")
   # The CI guard of the paper's study (docs/CI.md): springopt check over the expect block
