@@ -3,12 +3,12 @@
 // each written by to_json and read back by its reader.
 #include "springopt/io/manufacturing.hpp"
 
+#include <fmt/printf.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-
-#include <fmt/printf.h>
 
 #include "springopt/bounds.hpp"
 #include "springopt/io/enums.hpp"
@@ -19,8 +19,6 @@ namespace springopt {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 nlohmann::json pose_json(Pose p) {
   return {{"y", number_or_null(p.y)}, {"theta", number_or_null(p.theta)}};

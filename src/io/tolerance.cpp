@@ -8,6 +8,7 @@
 
 #include "springopt/io/enums.hpp"
 #include "springopt/io/json_util.hpp"
+#include "springopt/paths.hpp"
 
 namespace springopt {
 namespace {
@@ -20,6 +21,7 @@ std::array<double, 2> pair_of(const JsonObject& o, const char* key) {
     o.fail(key, "must be [lower, upper] with lower < upper");
   return {v[0].get<double>(), v[1].get<double>()};
 }
+
 template <std::size_t N>
 std::array<double, N> numbers_of(const JsonObject& o, const char* key) {
   const nlohmann::json& v = o.at(key);
@@ -31,6 +33,7 @@ std::array<double, N> numbers_of(const JsonObject& o, const char* key) {
   }
   return out;
 }
+
 std::vector<std::array<double, 2>> columns_of(const JsonObject& o, std::size_t n) {
   const nlohmann::json& v = o.at("w_columns");
   if (!v.is_array() || v.size() != n) o.fail("w_columns", "must hold " + std::to_string(n) + " [lower, upper] bands");
@@ -44,8 +47,7 @@ std::vector<std::array<double, 2>> columns_of(const JsonObject& o, std::size_t n
 }
 
 nlohmann::json interval_json(const FigureInterval& f) {
-  auto n = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
-  return {{"lo", n(f.lo)}, {"hi", n(f.hi)}, {"error", f.error}};
+  return {{"lo", number_or_null(f.lo)}, {"hi", number_or_null(f.hi)}, {"error", f.error}};
 }
 FigureInterval interval_from(const nlohmann::json& j) {
   auto n = [](const nlohmann::json& v) { return v.is_null() ? kNaN : v.get<double>(); };
@@ -64,10 +66,7 @@ ToleranceTables load_tolerance_tables(const std::string& file) {
   {
     const JsonObject md = root.object("mean_diameter");
     t.d_w_columns = columns_of(md, 3);
-    const nlohmann::json& rows = md.at("rows");
-    if (!rows.is_array() || rows.empty()) md.fail("rows", "must be a non-empty array");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const JsonObject r(rows[i], file, md.path_of("rows") + "/" + std::to_string(i));
+    for (const JsonObject& r : md.objects("rows")) {
       const auto D = pair_of(r, "D");
       const JsonObject g = r.object("grade");
       ToleranceTables::DRow row{D[0], D[1], r.has("confirmed") && r.at("confirmed") == true, {}};
@@ -78,10 +77,7 @@ ToleranceTables load_tolerance_tables(const std::string& file) {
   {
     const JsonObject fl = root.object("free_length");
     t.l0_w_columns = columns_of(fl, 2);
-    const nlohmann::json& rows = fl.at("rows");
-    if (!rows.is_array() || rows.empty()) fl.fail("rows", "must be a non-empty array");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const JsonObject r(rows[i], file, fl.path_of("rows") + "/" + std::to_string(i));
+    for (const JsonObject& r : fl.objects("rows")) {
       const auto L = pair_of(r, "L0");
       t.l0_rows.push_back({L[0], L[1], numbers_of<2>(r, "grade2")});
     }
@@ -94,10 +90,7 @@ ToleranceTables load_tolerance_tables(const std::string& file) {
   t.rate_grade2 = root.object("rate").positive("grade2_relative");
   {
     const JsonObject wd = root.object("wire_diameter");
-    const nlohmann::json& rows = wd.at("rows");
-    if (!rows.is_array() || rows.empty()) wd.fail("rows", "must be a non-empty array");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const JsonObject r(rows[i], file, wd.path_of("rows") + "/" + std::to_string(i));
+    for (const JsonObject& r : wd.objects("rows")) {
       const auto d = pair_of(r, "d");
       t.wire_rows.push_back({d[0], d[1], r.positive("tol")});
     }
@@ -114,8 +107,7 @@ ToleranceSpec parse_tolerances(const nlohmann::json& j, const std::string& where
   if (s.grade < 1 || s.grade > 3) o.fail("grade", "must be 1, 2 or 3 (EN 15800 tolerance grades)");
   s.method = io::read_enum(o, "method", io::kToleranceMethods, ToleranceMethod::sensitivity);
   const std::string name = o.string("catalog", "../catalogs/tolerances-en15800.json");
-  const std::filesystem::path f(name);
-  const std::string file = f.is_absolute() ? name : (std::filesystem::path(base_dir) / f).string();
+  const std::string file = resolve_path(base_dir, name);
   if (!std::filesystem::is_regular_file(file)) o.fail("catalog", "cannot open tolerances catalogue " + file);
   s.tables = load_tolerance_tables(file);
   return s;
