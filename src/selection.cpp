@@ -17,8 +17,6 @@ using Kind = TieRule::Kind;
 
 bool has_tolerance(Kind k) { return k == Kind::relative || k == Kind::absolute; }
 
-}
-
 std::string describe(const TieRule& t) {
   switch (t.kind) {
     case Kind::none: return "by exact equality";
