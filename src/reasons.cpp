@@ -5,8 +5,9 @@
 #include <cmath>
 #include <map>
 
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

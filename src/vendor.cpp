@@ -8,9 +8,10 @@
 
 #include "springopt/evaluate.hpp"
 #include "springopt/figures.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
 #include "springopt/text.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "manufacturing_detail.hpp"
-#include "springopt/json_util.hpp"
 
 namespace springopt {
 namespace {
@@ -12,10 +11,6 @@ using namespace manufacturing_detail;
 
 // Below this |θ| the arc length is its Taylor form y (1 + θ²/6) (as in spring.cpp).
 constexpr double kStraightTheta = 1e-8;
-
-nlohmann::json pose_json(Pose p) {
-  return {{"y", number_or_null(p.y)}, {"theta", number_or_null(p.theta)}};
-}
 
 }  // namespace
 
@@ -57,27 +52,6 @@ FeasibleObserver make_loads_observer(const Spring& s, WorkspaceLoads* loads) {
   // in turn, as analyse_workspace calls its observer: never from two threads at once).
   auto scratch = std::make_shared<WireStressScratch>();
   return [s, loads, scratch](const PoseMechanics& pm) { accumulate(loads, s, pm, *scratch); };
-}
-
-nlohmann::json to_json(const WorkspaceLoads& w) {
-  const WireStress& m = w.max_stress;
-  return {{"samples", w.samples},
-          {"min_axial_length", number_or_null(w.min_axial_length)},
-          {"min_axial_length_pose", pose_json(w.min_axial_length_pose)},
-          {"max_axial_length", number_or_null(w.max_axial_length)},
-          {"max_axial_length_pose", pose_json(w.max_axial_length_pose)},
-          {"min_inner_length", number_or_null(w.min_inner_length)},
-          {"min_inner_length_pose", pose_json(w.min_inner_length_pose)},
-          {"max_axial_force", number_or_null(w.max_axial_force)},
-          {"max_axial_force_pose", pose_json(w.max_axial_force_pose)},
-          {"max_model_stress",
-           {{"tau_eq", w.samples ? number_or_null(m.tau_eq) : nullptr},
-            {"tau_torsion", w.samples ? number_or_null(m.tau_torsion) : nullptr},
-            {"sigma_bending", w.samples ? number_or_null(m.sigma_bending) : nullptr},
-            {"coil", w.samples ? nlohmann::json(m.coil) : nullptr},
-            {"alpha", w.samples ? number_or_null(m.alpha) : nullptr},
-            {"moments", w.samples ? nlohmann::json{m.moments(0), m.moments(1), m.moments(2)} : nullptr},
-            {"pose", pose_json(w.max_stress_pose)}}}};
 }
 
 }  // namespace springopt

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "springopt/expect.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/run_record.hpp"
 

@@ -8,7 +8,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
-#include "springopt/json_util.hpp"
+#include "springopt/io/json_util.hpp"
 #include "springopt/output_file.hpp"
 #include "springopt/report.hpp"
 #include "springopt/results.hpp"

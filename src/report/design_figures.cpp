@@ -13,6 +13,7 @@
 #include "springopt/parallel.hpp"
 #include "springopt/results.hpp"
 #include "springopt/workspace.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt::report_detail {
 namespace {
