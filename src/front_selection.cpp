@@ -9,6 +9,7 @@
 #include "springopt/pareto.hpp"
 #include "springopt/pareto_metrics.hpp"
 #include "springopt/text.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

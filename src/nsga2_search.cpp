@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "springopt/front_selection.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

@@ -8,17 +8,11 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
-#include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
 
 namespace springopt {
 
-/// Refuses at parse time what a front rule cannot do (InputError at /selection): a staged
-/// search (stages select lexicographically), or an ε front over an objective whose figure
-/// has no error estimate (docs/FIGURES.md).
-void check_front_rule(const SearchSpec& s, const JsonObject& selection);
 
 /// Oriented objective vectors (larger is better) of evaluation i, NaN → −∞.
 std::vector<double> objective_vector(const SearchSpec& s, const Evaluation& e);
@@ -30,8 +24,6 @@ std::vector<double> objective_vector(const SearchSpec& s, const Evaluation& e);
 SelectionResult select_on_front(const SearchSpec& s, const std::vector<Evaluation>& evs,
                                 const std::vector<std::size_t>& candidates);
 
-/// The "front" object of a results file (docs/RESULTS-FORMAT.md).
-nlohmann::json front_json(const SearchSpec& s, const SearchOutcome& out);
 
 /// Hypervolume reference point (oriented: larger is better) for the objectives: declared
 /// values where every objective declares one (`declared` = true), else the front's nadir

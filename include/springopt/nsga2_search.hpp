@@ -9,18 +9,11 @@
 #include <functional>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
-#include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
 
 namespace springopt {
 
-/// Parses /search/nsga2 into s->nsga2 (InputError naming the key): population (multiple
-/// of 4, 8…4096), max_evaluations (1…10^7), max_generations (1…10^6), seed (≥ 0), cr in
-/// [0, 1), eta_c in [1, 100), m in [0, 1], eta_m in [1, 100). Allowed only with
-/// "method": "nsga2", which needs a product or stock space.
-void parse_nsga2(const JsonObject& search, SearchSpec* s);
 
 /// Evaluates designs through `add` (which returns their indices in out->evaluations and
 /// evaluates only the new ones) and records out->nsga2_history. Returns the indices of
@@ -28,8 +21,5 @@ void parse_nsga2(const JsonObject& search, SearchSpec* s);
 std::vector<std::size_t> run_nsga2(const SearchSpec& s, const RunOptions& o, SearchOutcome* out,
                                    const std::function<std::vector<std::size_t>(const std::vector<Design>&)>& add);
 
-/// {"population", "seed", "max_evaluations", "generations", "unique_evaluations",
-///  "fitness_calls", "history": [[unique, calls], ...]} for the results file.
-nlohmann::json nsga2_json(const SearchSpec& s, const SearchOutcome& out);
 
 }  // namespace springopt

@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "springopt/evaluate.hpp"
 
@@ -44,11 +43,5 @@ std::vector<Exclusion> advisories(const SearchSpec& s, const Evaluation& e);
 /// checks the problem already constrains (by name or by "all").
 std::vector<FigureConstraint> default_constraints(bool on, const std::vector<FigureConstraint>& declared);
 
-nlohmann::json to_json(const Exclusion& x);
-nlohmann::json to_json(const std::vector<Exclusion>& xs);
-
-/// Counts of the reasons over the designs of a results file, most frequent first:
-/// [{"rule", "kind", "name", "designs"}]; `designs` counts each design once per rule.
-nlohmann::json reason_counts(const nlohmann::json& designs);
 
 }  // namespace springopt

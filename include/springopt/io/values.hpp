@@ -7,4 +7,5 @@
 #include "springopt/io/json_util.hpp"
 #include "springopt/io/manufacturing.hpp"
 #include "springopt/io/selection.hpp"
+#include "springopt/io/study.hpp"
 #include "springopt/io/tolerance.hpp"
