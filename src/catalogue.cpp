@@ -10,6 +10,7 @@
 
 #include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

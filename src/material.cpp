@@ -5,6 +5,7 @@
 #include "springopt/bounds.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 

@@ -19,6 +19,7 @@
 #include "springopt/io/json_util.hpp"
 #include "springopt/material.hpp"
 #include "springopt/types.hpp"
+#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {

@@ -10,7 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "springopt/csv.hpp"
 #include "springopt/material.hpp"
@@ -34,13 +33,6 @@ struct Series {
   std::vector<double> H0;    ///< free heights [m]; empty = the problem's free height
 };
 
-/// Validates a series object {"format"?, "description"?, "source"?, "n", "material", "R",
-/// "r", "H0"?} found at JSON pointer `path` of the document `where` (a file name, for
-/// messages). `format` is optional here (inline series in a problem file) but, if given,
-/// must be "springopt-series/1"; unknown keys are errors. Throws InputError
-/// "WHERE: PATH/KEY[/INDEX]: value V: RULE", e.g. ".../R/3: value 0.02: duplicate value
-/// (already at .../R/1)".
-Series parse_series(const nlohmann::json& j, const std::string& where, const std::string& path);
 
 /// Loads a series file; `format` is required there. Throws InputError naming the file.
 Series load_series(const std::string& file);

@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
 
 namespace springopt {
 
@@ -20,12 +19,6 @@ struct Material {
   std::string source;              ///< where E and G come from
 };
 
-/// Parses a materials array (each item: id, name, E, G, optional density, source, and
-/// optional aliases, standard, density_source, tensile_strength, notes). No alias may be an
-/// integer (it would read as an id). `where` names the file and
-/// `path` the JSON path of the array, for error messages. Throws InputError.
-std::vector<Material> parse_materials(const nlohmann::json& array, const std::string& where,
-                                      const std::string& path);
 
 /// Loads a materials catalogue file {"format": "springopt-materials/1", "materials": [...]}.
 std::vector<Material> load_materials(const std::string& file);

@@ -2,6 +2,7 @@
 // read whole files: results, compact rows, expectations, the CLI, the tests, python/).
 #pragma once
 
+#include "springopt/io/catalogue.hpp"
 #include "springopt/io/enums.hpp"
 #include "springopt/io/evaluation.hpp"
 #include "springopt/io/json_util.hpp"
