@@ -2,9 +2,11 @@
 // read whole files: results, compact rows, expectations, the CLI, the tests, python/).
 #pragma once
 
+#include "springopt/io/catalogue.hpp"
 #include "springopt/io/enums.hpp"
 #include "springopt/io/evaluation.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/io/manufacturing.hpp"
 #include "springopt/io/selection.hpp"
+#include "springopt/io/study.hpp"
 #include "springopt/io/tolerance.hpp"
