@@ -17,14 +17,18 @@ std::string design_key(const Design& d) {
 
 namespace search_detail {
 
-std::vector<std::size_t> Archive::add(const std::vector<Design>& designs, bool progress) {
+// The designs not yet in the archive, once each, evaluated by `evaluate` (in their order) and
+// appended; the indices of all of `designs` in out->evaluations.
+std::vector<std::size_t> Archive::add_with(
+    const std::vector<Design>& designs,
+    const std::function<std::vector<Evaluation>(const std::vector<Design>&)>& evaluate) {
   std::vector<Design> fresh;
   std::set<std::string> fresh_keys;
   for (const Design& d : designs) {
     const std::string key = design_key(d);
     if (!index_.count(key) && fresh_keys.insert(key).second) fresh.push_back(d);
   }
-  std::vector<Evaluation> evs = evaluate_designs(p_, fresh, threads_, progress ? o_.progress : ProgressFn(), o_.cancel);
+  std::vector<Evaluation> evs = evaluate(fresh);
   for (Evaluation& e : evs) {
     index_[design_key(e.design)] = out_->evaluations.size();
     out_->evaluations.push_back(std::move(e));
@@ -34,24 +38,22 @@ std::vector<std::size_t> Archive::add(const std::vector<Design>& designs, bool p
   return idx;
 }
 
+std::vector<std::size_t> Archive::add(const std::vector<Design>& designs, bool progress) {
+  return add_with(designs, [&](const std::vector<Design>& fresh) {
+    return evaluate_designs(p_, fresh, threads_, progress ? o_.progress : ProgressFn(), o_.cancel);
+  });
+}
+
 std::vector<std::size_t> Archive::add_screened(const SearchSpec& s, const std::vector<Design>& designs) {
-  std::vector<Design> fresh;
-  std::vector<bool> keep;
-  for (const Design& d : designs) {
-    const std::string key = design_key(d);
-    if (index_.count(key)) continue;
-    index_[key] = out_->evaluations.size() + fresh.size();
-    fresh.push_back(d);
-    keep.push_back(s.reference && design_key(*s.reference) == key);
-  }
-  ScreenReport report;
-  std::vector<Evaluation> evs = evaluate_screened(p_, s, fresh, keep, threads_, o_.progress, o_.cancel, &report);
-  for (Evaluation& e : evs) out_->evaluations.push_back(std::move(e));
-  out_->screened = true;
-  out_->screened_out += report.designs - report.refined;
-  std::vector<std::size_t> idx;
-  for (const Design& d : designs) idx.push_back(index_.at(design_key(d)));
-  return idx;
+  return add_with(designs, [&](const std::vector<Design>& fresh) {
+    std::vector<bool> keep;  // the reference design is always evaluated in full
+    for (const Design& d : fresh) keep.push_back(s.reference && design_key(*s.reference) == design_key(d));
+    ScreenReport report;
+    std::vector<Evaluation> evs = evaluate_screened(p_, s, fresh, keep, threads_, o_.progress, o_.cancel, &report);
+    out_->screened = true;
+    out_->screened_out += report.designs - report.refined;
+    return evs;
+  });
 }
 
 }  // namespace search_detail

@@ -37,6 +37,8 @@ class Archive {
   SearchOutcome& outcome() { return *out_; }
 
  private:
+  std::vector<std::size_t> add_with(const std::vector<Design>& designs,
+                                    const std::function<std::vector<Evaluation>(const std::vector<Design>&)>& evaluate);
   const Problem& p_;
   const RunOptions& o_;
   int threads_;
