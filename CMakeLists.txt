@@ -77,11 +77,14 @@ add_library(springopt_lib
   src/search/nlopt.cpp
   src/search/run.cpp
   src/screen.cpp
-  src/results.cpp
-  src/results_check.cpp
-  src/run_record.cpp
-  src/compact_rows.cpp
-  src/results_inputs.cpp
+  src/study.cpp
+  src/summary.cpp
+  src/io/results_writer.cpp
+  src/io/results_reader.cpp
+  src/io/results_check.cpp
+  src/io/run_record.cpp
+  src/io/compact_rows.cpp
+  src/io/merge.cpp
   src/reasons.cpp
   src/verdict.cpp
   src/datasheet.cpp

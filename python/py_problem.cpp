@@ -114,8 +114,8 @@ void bind_problem(pyb::module_& m) {
       .def_readwrite("H0", &Design::H0, "free height [m], or None for the problem's spring.free_height")
       .def_readonly("part", &Design::part, "stock-list part id ('' otherwise)")
       .def("to_dict", [](const Design& d) { return to_python(to_json(d)); }, "The design as the CLI's JSON writes it.")
-      .def("__repr__", [](const Design& d) { return "springopt.Design('" + design_text(to_json(d)) + "')"; })
-      .def("__str__", [](const Design& d) { return design_text(to_json(d)); });
+      .def("__repr__", [](const Design& d) { return "springopt.Design('" + design_text(d) + "')"; })
+      .def("__str__", [](const Design& d) { return design_text(d); });
 
   pyb::class_<Material>(m, "Material", "A spring material of the problem's catalogue (read-only).")
       .def_readonly("id", &Material::id)

@@ -8,7 +8,7 @@
 #include "../src/cli/progress.hpp"
 #include "py_common.hpp"
 #include "springopt/expect.hpp"
-#include "springopt/results.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/search.hpp"
 #include "springopt/types.hpp"
 #include "springopt/io/values.hpp"
@@ -19,17 +19,14 @@ namespace {
 
 struct PyResults {
   std::shared_ptr<const Problem> problem;
-  SearchSpec spec;
-  SearchOutcome out;
-  std::optional<ReferenceReport> ref;
-  RunOptions ro;  // as run, without the cancel hook (results_json records the shard)
+  Results res;  // run_study's, without the cancel hook
   mutable std::optional<nlohmann::json> doc;
 
   const nlohmann::json& json() const {
-    if (!doc) doc = results_json(*problem, spec, out, ref, ro);
+    if (!doc) doc = to_json(res);
     return *doc;
   }
-  pyb::object at(std::size_t i) const { return pyb::cast(PyEvaluation{out.evaluations.at(i), problem}); }
+  pyb::object at(std::size_t i) const { return pyb::cast(PyEvaluation{res.outcome.evaluations.at(i), problem}); }
   pyb::list list(const std::vector<std::size_t>& ids) const {
     pyb::list l;
     for (std::size_t i : ids) l.append(at(i));
@@ -69,25 +66,25 @@ void bind_study(pyb::module_& m) {
                          "declared rule (docs/SELECTION.md). to_json() is the CLI's `springopt optimise` file.")
       .def_property_readonly("evaluations", [](const PyResults& r) {
         pyb::list l;
-        for (std::size_t i = 0; i < r.out.evaluations.size(); ++i) l.append(r.at(i));
+        for (std::size_t i = 0; i < r.res.outcome.evaluations.size(); ++i) l.append(r.at(i));
         return l;
       }, "every evaluated design (Evaluation), in the results file's order (its ids)")
-      .def_property_readonly("admissible", [](const PyResults& r) { return std::vector<bool>(r.out.admissible); },
+      .def_property_readonly("admissible", [](const PyResults& r) { return std::vector<bool>(r.res.outcome.admissible); },
                              "per evaluation: meets every constraint")
-      .def_property_readonly("front", [](const PyResults& r) { return r.list(r.out.pareto_front); },
+      .def_property_readonly("front", [](const PyResults& r) { return r.list(r.res.outcome.pareto_front); },
                              "the Pareto front (admissible, non-dominated on the objectives)")
-      .def_property_readonly("front_ids", [](const PyResults& r) { return r.out.pareto_front; })
-      .def_property_readonly("optimal_set", [](const PyResults& r) { return r.list(r.out.optimal_set); },
+      .def_property_readonly("front_ids", [](const PyResults& r) { return r.res.outcome.pareto_front; })
+      .def_property_readonly("optimal_set", [](const PyResults& r) { return r.list(r.res.outcome.optimal_set); },
                              "the designs tied best under the selection rule")
-      .def_property_readonly("optimal_set_ids", [](const PyResults& r) { return r.out.optimal_set; })
-      .def_property_readonly("selected", [](const PyResults& r) { return r.maybe(r.out.selected); }, "the selected design, or None")
-      .def_property_readonly("selected_id", [](const PyResults& r) { return r.out.selected; })
-      .def_property_readonly("runner_up", [](const PyResults& r) { return r.maybe(r.out.runner_up); })
-      .def_property_readonly("runner_up_id", [](const PyResults& r) { return r.out.runner_up; })
-      .def_property_readonly("explanation", [](const PyResults& r) { return r.out.explanation; }, "why the selection is what it is")
+      .def_property_readonly("optimal_set_ids", [](const PyResults& r) { return r.res.outcome.optimal_set; })
+      .def_property_readonly("selected", [](const PyResults& r) { return r.maybe(r.res.outcome.selected); }, "the selected design, or None")
+      .def_property_readonly("selected_id", [](const PyResults& r) { return r.res.outcome.selected; })
+      .def_property_readonly("runner_up", [](const PyResults& r) { return r.maybe(r.res.outcome.runner_up); })
+      .def_property_readonly("runner_up_id", [](const PyResults& r) { return r.res.outcome.runner_up; })
+      .def_property_readonly("explanation", [](const PyResults& r) { return r.res.outcome.explanation; }, "why the selection is what it is")
       .def_property_readonly("objectives", [](const PyResults& r) {
         pyb::list l;
-        for (const Objective& o : r.spec.objectives) l.append(pyb::make_tuple(o.figure, o.maximise ? "max" : "min"));
+        for (const Objective& o : r.res.study.objectives) l.append(pyb::make_tuple(o.figure, o.maximise ? "max" : "min"));
         return l;
       }, "[(figure, 'max' | 'min')] of the front")
       .def_property_readonly("stages", [](const PyResults& r) { return to_python(r.json().at("stages")); },
@@ -95,8 +92,8 @@ void bind_study(pyb::module_& m) {
       .def_property_readonly("reference", [](const PyResults& r) {
         return r.json().contains("reference") ? to_python(r.json().at("reference")) : pyb::object(pyb::none());
       }, "where the problem's reference design stands (as the results file writes it), or None")
-      .def_property_readonly("wall_s", [](const PyResults& r) { return r.out.wall_s; }, "wall time of the search [s]")
-      .def("summary", [](const PyResults& r) { return results_summary(r.json()); }, "The CLI's summary lines.")
+      .def_property_readonly("wall_s", [](const PyResults& r) { return r.res.outcome.wall_s; }, "wall time of the search [s]")
+      .def("summary", [](const PyResults& r) { return summary(r.res); }, "The CLI's summary lines.")
       .def("to_dict", [](const PyResults& r) { return to_python(r.json()); })
       .def("to_json", [](const PyResults& r, int indent) { return r.json().dump(indent) + "\n"; }, arg("indent") = 1,
            "The results file text, as `springopt optimise --out` writes it (indent 1).");
@@ -108,20 +105,19 @@ void bind_study(pyb::module_& m) {
         r.problem = current(pp);
         if (!r.problem->raw.contains("search"))
           throw InputError(r.problem->file + ": /search: value (missing): optimise needs a search section");
-        r.spec = parse_search(*r.problem);
+        const SearchSpec spec = parse_search(*r.problem);
         if (threads < 0 || threads > 1024)
           throw InputError("--threads \"" + std::to_string(threads) + "\": must be a decimal integer in [1, 1024]");
-        r.ro.threads = threads;
-        r.ro.progress = progress ? cli::stderr_progress(false) : ProgressFn();  // drawn as the CLI draws it
-        RunOptions run = r.ro;
+        RunOptions run;
+        run.threads = threads;
+        run.progress = progress ? cli::stderr_progress(false) : ProgressFn();  // drawn as the CLI draws it
         auto flag = std::make_shared<std::atomic<bool>>(false);
         run.cancel = signal_hook(flag);
         bool cancelled = false;
         {
           pyb::gil_scoped_release nogil;
           try {
-            r.out = run_search(*r.problem, r.spec, run);
-            r.ref = report_reference(*r.problem, r.spec, &r.out);
+            r.res = run_study(*r.problem, spec, run);
           } catch (const Cancelled&) {
             cancelled = true;
           }
@@ -169,7 +165,7 @@ void bind_study(pyb::module_& m) {
           ex.push_back(parse_expectation_text(expectations[i], p, static_cast<int>(i + 1)));
         if (ex.empty()) throw InputError(p.file + ": nothing to check: no /expect block and no --expect");
         PyCheck c;
-        c.verdicts = check_expectations(ex, r.spec, r.out);
+        c.verdicts = check_expectations(ex, r.res.study, r.res.outcome);
         std::size_t pass = 0, known = 0;
         for (const Verdict& v : c.verdicts) {
           if (v.fails()) ++c.failing;

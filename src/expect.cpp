@@ -48,14 +48,8 @@ std::string num(double x, int digits = 6) {
 
 std::string percent(double x) { return num(100.0 * x, 3) + " %"; }
 
-std::string design_text(const Design& d) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "n=" << d.n << ",material=" << d.material << ",R=" << d.R << ",r=" << d.r;
-  if (d.H0) s << ",H0=" << *d.H0;
-  if (!d.part.empty()) s << " (part " << d.part << ")";
-  return s.str();
-}
+// Designs in verdicts: 10 significant digits, so that near designs read apart.
+std::string verdict_design_text(const Design& d) { return design_text(d, 10); }
 
 void require_figure(const std::string& name, const std::string& where) {
   const auto& all = figure_names();
@@ -329,7 +323,7 @@ std::optional<std::size_t> resolve(const Expectation& e, const SearchSpec& s, co
       }
       for (std::size_t i = 0; i < out.evaluations.size(); ++i)
         if (same_design(d, out.evaluations[i].design)) return i;
-      throw InputError(e.where + "/design: value " + design_text(d) + ": the run did not evaluate this design");
+      throw InputError(e.where + "/design: value " + verdict_design_text(d) + ": the run did not evaluate this design");
     }
     case DesignRef::Kind::part:
       for (std::size_t i = 0; i < out.evaluations.size(); ++i)
@@ -341,7 +335,7 @@ std::optional<std::size_t> resolve(const Expectation& e, const SearchSpec& s, co
 
 std::string label(const SearchOutcome& out, std::optional<std::size_t> i) {
   if (!i) return "none";
-  return design_text(out.evaluations[*i].design) + " (design " + std::to_string(*i) + ")";
+  return verdict_design_text(out.evaluations[*i].design) + " (design " + std::to_string(*i) + ")";
 }
 
 // The gap between a design's value and the best one, and what the tie rule allows.
@@ -390,7 +384,7 @@ Verdict membership(const Expectation& e, const SearchOutcome& out, const View& v
     member = id && std::count(v.sel.optimal_set.begin(), v.sel.optimal_set.end(), *id) > 0;
     std::ostringstream f;
     f << "optimal set of " << v.sel.optimal_set.size() << ":";
-    for (std::size_t k = 0; k < v.sel.optimal_set.size() && k < 8; ++k) f << " [" << design_text(out.evaluations[v.sel.optimal_set[k]].design) << "]";
+    for (std::size_t k = 0; k < v.sel.optimal_set.size() && k < 8; ++k) f << " [" << verdict_design_text(out.evaluations[v.sel.optimal_set[k]].design) << "]";
     if (v.sel.optimal_set.size() > 8) f << " …";
     r.found = f.str();
   }
@@ -509,27 +503,14 @@ std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, cons
   return all;
 }
 
-RebuiltRun rebuild_from_results(const nlohmann::json& j, const std::string& file) {
+RebuiltRun rebuild_from_results(const Results& results) {
   RebuiltRun r;
-  try {
-    const std::string pfile = j.at("problem").at("file");
-    r.problem = parse_problem(j.at("problem").at("document"), pfile, folder_of(pfile));
-    r.problem.file = pfile;
-    r.spec = parse_search(r.problem);
-    for (const auto& d : j.at("designs")) r.out.evaluations.push_back(evaluation_from_json(d));
-    const std::size_t n = r.out.evaluations.size();
-    for (const auto& st : j.at("stages")) {
-      StageOutcome so;
-      so.name = st.at("name");
-      so.members = st.at("members").get<std::vector<std::size_t>>();
-      for (std::size_t i : so.members)
-        if (i >= n) throw InputError(input_error_message(file, "/stages", nlohmann::json(i), "member id out of range"));
-      r.out.stages.push_back(so);
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + ": not a readable results file (" + e.what() + ")");
-  }
-  if (r.out.stages.empty()) throw InputError(input_error_message(file, "/stages", j.at("stages"), "must hold at least one stage"));
+  r.problem = *results.problem;
+  r.spec = results.study;
+  r.out.evaluations = results.outcome.evaluations;
+  for (const StageOutcome& st : results.outcome.stages) r.out.stages.push_back({st.name, st.members, {}});
+  if (r.out.stages.empty())
+    throw InputError(input_error_message(results.file, "/stages", nlohmann::json::array(), "must hold at least one stage"));
   rank_and_select(r.spec, r.out.stages.back().members, &r.out);
   return r;
 }

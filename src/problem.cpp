@@ -246,6 +246,7 @@ Problem parse_problem(const nlohmann::json& doc, const std::string& where, const
   if (root.has("tolerances")) p.tolerances = parse_tolerances(root.at("tolerances"), where, "/tolerances", base_dir);
   p.search = doc.contains("search") ? doc.at("search") : nlohmann::json();
   p.raw = doc;
+  p.document = doc.dump();
   // The library's own rules (valid.cpp) as a backstop: the checks above name the JSON path
   // first, so this fires only if the two ever disagree.
   std::string why;

@@ -162,32 +162,4 @@ nlohmann::json to_json(const std::vector<Exclusion>& xs) {
   return a;
 }
 
-nlohmann::json reason_counts(const nlohmann::json& designs) {
-  struct Row { std::string rule, kind, name, status; int designs = 0; std::size_t first = 0; };
-  std::vector<Row> rows;
-  std::map<std::string, std::size_t> at;
-  for (const nlohmann::json& d : designs) {
-    if (!d.contains("reasons")) continue;
-    std::map<std::string, bool> seen;  // each design once per rule
-    for (const nlohmann::json& r : d.at("reasons")) {
-      const std::string status = r.at("status").get<std::string>();
-      const std::string key = r.at("rule").get<std::string>() + (status == "fail" ? "" : " (" + status + ")");
-      if (seen[key]) continue;
-      seen[key] = true;
-      auto it = at.find(key);
-      if (it == at.end()) {
-        at[key] = rows.size();
-        rows.push_back({key, r.at("kind").get<std::string>(), r.at("name").get<std::string>(), status, 0, rows.size()});
-        it = at.find(key);
-      }
-      ++rows[it->second].designs;
-    }
-  }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.designs > b.designs; });
-  nlohmann::json out = nlohmann::json::array();
-  for (const Row& r : rows)
-    out.push_back({{"rule", r.rule}, {"kind", r.kind}, {"name", r.name}, {"status", r.status}, {"designs", r.designs}});
-  return out;
-}
-
 }  // namespace springopt

@@ -1,201 +1,173 @@
 #include "springopt/verdict.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
 
-#include "springopt/results.hpp"
-
 namespace springopt {
 namespace {
 
-using json = nlohmann::json;
-
-std::string num(const json& v, int prec = 6) {
-  if (!v.is_number()) return "undefined";
+std::string num(double v, int prec = 6) {
+  if (!std::isfinite(v)) return "undefined";
   std::ostringstream s;
   s.precision(prec);
-  s << v.get<double>();
+  s << v;
   return s.str();
 }
 
-const json* design_of(const json& results, const json& brief) {
-  if (!brief.is_object() || !brief.contains("id") || !brief.at("id").is_number_unsigned()) return nullptr;
-  const std::size_t id = brief.at("id").get<std::size_t>();
-  const json& designs = results.at("designs");
-  return id < designs.size() ? &designs.at(id) : nullptr;
-}
-
-bool defaults_off(const json& results) {
-  return results.contains("default_constraints") && results.at("default_constraints").is_object() &&
-         results.at("default_constraints").value("on", true) == false;
-}
-
 // "shear_stress_model (4.91e+08 Pa against <= 3.15e+08 Pa)" for each failing or
-// unevaluable entry of a reasons/advisories array.
-std::string rule_list(const json& entries) {
+// unevaluable entry.
+std::string rule_list(const std::vector<Exclusion>& entries) {
   std::string out;
-  for (const json& x : entries) {
+  for (const Exclusion& x : entries) {
     std::ostringstream s;
-    if (x.value("kind", "") == "not_searched") {
-      out += (out.empty() ? "" : ", ") + x.value("rule", std::string("not searched"));
+    if (x.kind == "not_searched") {
+      out += (out.empty() ? "" : ", ") + x.rule;
       continue;
     }
-    s << x.value("name", "?");
-    if (x.value("status", "") == "not_evaluable") {
+    s << x.name;
+    if (x.status == "not_evaluable") {
       s << " (not evaluable)";
-    } else if (x.value("status", "") == "undefined") {
-      s << ": undefined against " << x.value("relation", "") << " " << num(x.value("limit", json()));
+    } else if (x.status == "undefined") {
+      s << ": undefined against " << x.relation << " " << num(x.limit);
     } else {
-      const std::string unit = x.value("unit", "");
-      const std::string u = unit.empty() || unit == "1" ? "" : " " + unit;
-      s << ": " << num(x.value("value", json()), 4) << u << " against " << x.value("relation", "") << " "
-        << num(x.value("limit", json()), 4) << u;
+      const std::string u = x.unit.empty() || x.unit == "1" ? "" : " " + x.unit;
+      s << ": " << num(x.value, 4) << u << " against " << x.relation << " " << num(x.limit, 4) << u;
     }
     out += (out.empty() ? "" : ", ") + s.str();
   }
   return out;
 }
 
-std::string percent(const json& rel) {
-  if (!rel.is_number()) return "";
+std::string percent(double rel) {
+  if (!std::isfinite(rel)) return "";
   std::ostringstream s;
   s.precision(3);
-  s << " (" << 100.0 * rel.get<double>() << " %)";
+  s << " (" << 100.0 * rel << " %)";
   return s.str();
 }
 
-// The explanation of the last stage (what a front rule says about its choice).
-std::string selection_explanation(const json& results) {
-  const json stages = results.value("stages", json::array());
-  if (!stages.is_array() || stages.empty() || !stages.back().is_object()) return "";
-  return stages.back().value("explanation", std::string());
+const FigureMargin* find_margin(const std::vector<FigureMargin>& m, const std::string& f) {
+  auto it = std::find_if(m.begin(), m.end(), [&](const FigureMargin& x) { return x.figure == f; });
+  return it == m.end() ? nullptr : &*it;
 }
 
 // "A_w -0.0233 (-59.8 %), fJ_mean 7.38e+09 (+55.7 %)": the selected design minus the
-// runner-up in each objective, from /runner_up/margin_of_selected.
-std::string objective_margins(const json& results) {
-  const json m = results.at("runner_up").value("margin_of_selected", json::object());
+// runner-up in each objective.
+std::string objective_margins(const SearchSpec& s, const std::vector<FigureMargin>& m) {
   std::string out;
-  for (const json& o : results.value("objectives", json::array())) {
-    if (!o.is_object() || !o.contains("figure") || !o.at("figure").is_string()) continue;
-    const std::string f = o.at("figure").get<std::string>();
-    if (!m.is_object() || !m.contains(f)) continue;
-    out += (out.empty() ? "" : ", ") + f + " " + num(m.at(f), 3) + percent(m.value(f + "_relative", json()));
-  }
+  for (const Objective& o : s.objectives)
+    if (const FigureMargin* f = find_margin(m, o.figure))
+      out += (out.empty() ? "" : ", ") + o.figure + " " + num(f->difference, 3) + percent(f->relative);
   return out.empty() ? "nothing the file records" : out;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string list;
+  for (const std::string& f : v) list += (list.empty() ? "" : ", ") + f;
+  return list;
 }
 
 }  // namespace
 
-std::vector<std::string> failed_default_checks(const json& results, const json& design) {
+std::vector<std::string> failed_default_checks(const Results& r, std::size_t id) {
   std::vector<std::string> out;
-  if (!results.contains("default_constraints") || !design.contains("checks")) return out;
-  for (const json& name : results.at("default_constraints").value("checks", json::array())) {
-    const std::string n = name.get<std::string>();
-    const json& c = design.at("checks");
-    if (c.contains(n) && c.at(n).value("status", "") != "pass") out.push_back(n);
-  }
+  const Evaluation& e = r.outcome.evaluations.at(id);
+  for (const std::string& n : default_constraint_checks())
+    for (const CheckResult& c : e.checks)
+      if (c.name == n && c.status != CheckResult::Status::pass) out.push_back(n);
   return out;
 }
 
-std::string admissibility_text(const json& results, const json& design) {
-  if (!design.value("admissible", false)) return "no";
-  const std::vector<std::string> failed = failed_default_checks(results, design);
-  if (failed.empty()) return "yes";
-  std::string list;
-  for (const std::string& f : failed) list += (list.empty() ? "" : ", ") + f;
-  return "yes, with the default checks off (fails " + list + ")";
+std::string admissibility_text(const Results& r, std::size_t id) {
+  if (!r.outcome.admissible.at(id)) return "no";
+  const std::vector<std::string> failed = failed_default_checks(r, id);
+  return failed.empty() ? "yes" : "yes, with the default checks off (fails " + joined(failed) + ")";
 }
 
-std::string top_reasons_text(const json& results, std::size_t top) {
-  if (!results.contains("reasons_summary") || !results.at("reasons_summary").is_array()) return "";
+std::string top_reasons_text(const Results& r, std::size_t top) {
   std::string out;
   std::size_t k = 0;
-  for (const json& r : results.at("reasons_summary")) {
+  for (const ReasonCount& c : reason_counts(r.study, r.outcome)) {
     if (k++ == top) break;
-    out += (out.empty() ? "" : "; ") + std::to_string(r.value("designs", 0)) + " × " + r.value("rule", "?");
+    out += (out.empty() ? "" : "; ") + std::to_string(c.designs) + " × " + c.rule;
   }
   return out;
 }
 
-std::string verdict(const json& results) {
+std::string verdict(const Results& r) {
+  const SearchSpec& st = r.study;
+  const SearchOutcome& out = r.outcome;
   std::ostringstream s;
-  const json& designs = results.at("designs");
-  std::size_t admissible = 0;
-  for (const json& d : designs) admissible += d.value("admissible", false) ? 1 : 0;
-  const bool off = defaults_off(results);
-  const bool recorded = results.contains("default_constraints");
+  const std::size_t admissible = static_cast<std::size_t>(std::count(out.admissible.begin(), out.admissible.end(), true));
   const std::string defaults =
-      !recorded ? "The file does not record the default constraints (written before they existed)."
-      : off ? "The default constraints (solid_length, working_length_inner, solid_stress) are SWITCHED OFF by "
-              "/checks/default_constraints = false: a design that goes solid in the workspace can be selected."
-            : "The default constraints (solid_length, working_length_inner, solid_stress) are on.";
+      !r.default_constraints_on
+          ? "The default constraints (solid_length, working_length_inner, solid_stress) are SWITCHED OFF by "
+            "/checks/default_constraints = false: a design that goes solid in the workspace can be selected."
+          : "The default constraints (solid_length, working_length_inner, solid_stress) are on.";
   s << "Verdict: ";
-  const json* sel = design_of(results, results.value("selected", json()));
-  if (!sel) {
-    s << "no design is admissible: all " << designs.size() << " evaluated designs are out. " << defaults;
+  const std::size_t n = out.evaluations.size();
+  if (!out.selected || *out.selected >= n) {
+    s << "no design is admissible: all " << n << " evaluated designs are out. " << defaults;
   } else {
-    const json& b = results.at("selected");
-    s << "select " << design_text(b.at("design")) << ", A_w = " << num(b.value("A_w", json())) << " ± "
-      << num(b.value("A_w_error", json()), 3) << " m·rad, min f_J = " << num(b.value("min_fJ", json())) << "; "
-      << admissible << " of " << designs.size() << " designs are admissible. ";
-    const json* ru = design_of(results, results.value("runner_up", json()));
-    const json rule = results.value("selection_rule", json::object());
-    const std::string front_rule = rule.is_object() ? rule.value("rule", std::string()) : std::string();
-    if (front_rule == "knee" || front_rule == "compromise") {
+    const std::size_t sel = *out.selected;
+    const Evaluation& b = out.evaluations[sel];
+    s << "select " << design_text(b.design) << ", A_w = " << num(b.workspace.A_w) << " ± " << num(b.workspace.A_w_error, 3)
+      << " m·rad, min f_J = " << num(b.workspace.min_fJ) << "; " << admissible << " of " << n << " designs are admissible. ";
+    const bool ru = out.runner_up && *out.runner_up < n;
+    const std::vector<FigureMargin> m = ru ? margins(st, b, out.evaluations[*out.runner_up]) : std::vector<FigureMargin>();
+    if (st.selection.kind != SelectionRule::Kind::lexicographic) {
       // A front rule (knee, compromise) trades the objectives: say how, not an A_w lead.
-      s << "It is chosen by the " << front_rule << " rule on the " << rule.value("front", std::string("exact"))
-        << " Pareto front: " << selection_explanation(results) << " ";
+      const bool knee = st.selection.kind == SelectionRule::Kind::knee;
+      s << "It is chosen by the " << (knee ? "knee" : "compromise") << " rule on the "
+        << (st.selection.epsilon_front ? "epsilon" : "exact") << " Pareto front: "
+        << (out.stages.empty() ? std::string() : out.stages.back().selection.explanation) << " ";
       if (ru) {
-        s << "Against the runner-up " << design_text(results.at("runner_up").at("design")) << " it differs by "
-          << objective_margins(results) << ". ";
+        s << "Against the runner-up " << design_text(out.evaluations[*out.runner_up].design) << " it differs by "
+          << objective_margins(st, m) << ". ";
       } else {
         s << "There is no runner-up. ";
       }
     } else if (ru) {
-      const json& m = results.at("runner_up").value("margin_of_selected", json::object());
-      s << "It leads the runner-up " << design_text(results.at("runner_up").at("design")) << " by "
-        << num(m.value("A_w", json()), 3) << " m·rad in A_w" << percent(m.value("A_w_relative", json()))
-        << (m.value("A_w_tied", false) ? ", a tie under the A_w rule (decided by the next criterion)" : "") << ". ";
+      const FigureMargin* a = find_margin(m, "A_w");
+      s << "It leads the runner-up " << design_text(out.evaluations[*out.runner_up].design) << " by "
+        << num(a ? a->difference : NAN, 3) << " m·rad in A_w" << percent(a ? a->relative : NAN)
+        << (a && a->tied ? ", a tie under the A_w rule (decided by the next criterion)" : "") << ". ";
     } else {
       s << "There is no runner-up. ";
     }
-    const std::vector<std::string> failed = failed_default_checks(results, *sel);
-    const std::string adv = rule_list(sel->value("advisories", json::array()));
-    if (!failed.empty()) {
-      std::string list;
-      for (const std::string& f : failed) list += (list.empty() ? "" : ", ") + f;
-      s << "It is admissible only because the default checks are off: it fails " << list << ". ";
-    }
-    s << (adv.empty() ? "It fails none of the maker's checks. "
-                      : "Checks it fails that are not constraints: " + adv + ". ");
+    const std::vector<std::string> failed = failed_default_checks(r, sel);
+    const std::string adv = rule_list(advisories(st, b));
+    if (!failed.empty()) s << "It is admissible only because the default checks are off: it fails " << joined(failed) << ". ";
+    s << (adv.empty() ? "It fails none of the maker's checks. " : "Checks it fails that are not constraints: " + adv + ". ");
     s << defaults;
   }
-  const json& ref = results.value("reference", json());
-  if (const json* rd = design_of(results, ref)) {
-    std::string label = ref.value("label", "the reference");
+  if (r.reference && r.reference->id < n) {
+    const ReferenceReport& ref = *r.reference;
+    const Evaluation& rd = out.evaluations[ref.id];
+    std::string label = st.reference_label;
     if (!label.empty()) label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[0])));
-    s << " " << label << " (" << design_text(ref.at("design")) << "): ";
-    if (ref.value("is_selected", false)) {
+    s << " " << label << " (" << design_text(rd.design) << "): ";
+    if (ref.is_selected) {
       s << "is the selected design.";
     } else {
-      const std::string why = rule_list(rd->value("reasons", json::array()));
-      s << (rd->value("admissible", false) ? "admissible" : "not admissible") << (why.empty() ? "" : ", fails " + why)
-        << (ref.value("in_optimal_set", false) ? "; in the optimal set" : "") << "; A_w = " << num(ref.value("A_w", json()))
-        << " m·rad";
-      const json& m = ref.value("margin_of_selected", json::object());
-      if (m.value("A_w", json()).is_number()) {
-        const double d = m.at("A_w").get<double>();
-        const json rel = m.value("A_w_relative", json());  // null when the reference's A_w is 0
-        s << ", " << num(json(std::abs(d)), 3) << " m·rad"
-          << percent(rel.is_number() ? json(std::abs(rel.get<double>())) : json())
-          << (d >= 0.0 ? " below" : " above") << " the selected design";
+      const std::string why = rule_list(design_reasons(st, out, ref.id));
+      s << (out.admissible[ref.id] ? "admissible" : "not admissible") << (why.empty() ? "" : ", fails " + why)
+        << (ref.in_optimal_set ? "; in the optimal set" : "") << "; A_w = " << num(rd.workspace.A_w) << " m·rad";
+      if (out.selected && *out.selected < n) {
+        const std::vector<FigureMargin> m = margins(st, out.evaluations[*out.selected], rd);
+        const FigureMargin* a = find_margin(m, "A_w");
+        if (a && std::isfinite(a->difference)) {
+          const double d = a->difference;
+          s << ", " << num(std::abs(d), 3) << " m·rad" << percent(std::abs(a->relative))  // no percentage when A_w is 0
+            << (d >= 0.0 ? " below" : " above") << " the selected design";
+        }
       }
       s << ".";
     }
   }
-  const std::string top = top_reasons_text(results);
+  const std::string top = top_reasons_text(r);
   if (!top.empty()) s << " Why designs are out (designs per rule): " << top << ".";
   return s.str();
 }

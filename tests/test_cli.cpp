@@ -19,7 +19,8 @@
 #include "springopt/evaluate.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
-#include "springopt/results.hpp"
+#include "results_support.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/io/values.hpp"
 
 namespace springopt {
@@ -361,7 +362,7 @@ TEST_F(Cli, OptimiseWritesTheResultsAtomically) {
   const Outcome r = run("optimise " + q(kProblems + "/example-stock.json") + " --threads 2 --quiet --out " + q(out));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(work_files(), (std::vector<std::string>{"results.json", "results.json.run"})) << "no temporary file left behind";
-  const json j = load_results(out);
+  const json j = load_results_document(out);
   EXPECT_EQ(j.at("search").at("space"), "stock");
   // Threads and timings are in the run record beside the result, which names the result's digest.
   const json record = read_json_file(path("results.json.run"));

@@ -9,16 +9,18 @@
 #include <cmath>
 #include <set>
 
-#include "springopt/compact_rows.hpp"
+#include "springopt/io/compact_rows.hpp"
 #include "springopt/figures.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/reasons.hpp"
-#include "springopt/results.hpp"
+#include "results_support.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/io/values.hpp"
 #include "test_support.hpp"
 
 using namespace springopt;
+using namespace springopt::testing;
 using nlohmann::json;
 using springopt::testing::error_of;
 using springopt::testing::TempDir;
@@ -131,7 +133,7 @@ TEST(CompactRows, ValidationAcceptsCompactRowsAndRefusesMalformedOnes) {
   ASSERT_LT(c, j.at("designs").size());
   const std::string at = "/designs/" + std::to_string(c);
   const std::string good = dir.write("good.json", j.dump(1));
-  EXPECT_EQ(load_results(good), j);
+  EXPECT_EQ(load_results_document(good), j);
 
   struct Case {
     std::string name, pointer;
@@ -167,7 +169,7 @@ TEST(CompactRows, ValidationAcceptsCompactRowsAndRefusesMalformedOnes) {
     if (k.value.is_null()) bad.at(ptr.parent_pointer()).erase(ptr.back());
     else bad[ptr] = k.value;
     const std::string file = dir.write(k.name + ".json", bad.dump());
-    EXPECT_EQ(error_of([&] { load_results(file); }), file + ": " + k.message) << k.name;
+    EXPECT_EQ(error_of([&] { load_results_document(file); }), file + ": " + k.message) << k.name;
   }
 }
 

@@ -5,10 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "springopt/io/json_util.hpp"
 #include "springopt/reasons.hpp"
-#include "springopt/results.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/search.hpp"
 #include "springopt/verdict.hpp"
 #include "springopt/io/values.hpp"
@@ -174,29 +175,11 @@ TEST(Reasons, TheSwitchMustBeABoolean) {
                    "the default constraints: solid_length, working_length_inner, solid_stress)");
 }
 
-TEST(Reasons, CountsCountEachDesignOncePerRuleMostFrequentFirst) {
-  const json designs = json::parse(R"([
-    {"reasons": [{"rule": "a", "kind": "figure", "name": "A_w", "status": "fail"},
-                 {"rule": "b", "kind": "check", "name": "pitch", "status": "fail"},
-                 {"rule": "b", "kind": "check", "name": "pitch", "status": "fail"}]},
-    {"reasons": [{"rule": "b", "kind": "check", "name": "pitch", "status": "fail"},
-                 {"rule": "b", "kind": "check", "name": "pitch", "status": "not_evaluable"}]},
-    {"reasons": []}, {}])");
-  const json c = reason_counts(designs);
-  ASSERT_EQ(c.size(), 3u);
-  EXPECT_EQ(c[0].at("rule"), "b");
-  EXPECT_EQ(c[0].at("designs"), 2);
-  EXPECT_EQ(c[1].at("rule"), "a");
-  EXPECT_EQ(c[1].at("designs"), 1);
-  EXPECT_EQ(c[2].at("rule"), "b (not_evaluable)");
-  EXPECT_EQ(c[2].at("designs"), 1);
-}
-
 namespace {
 
 // The paper's problem as shipped (defaults on) or as published (off) on a small product
 // that holds the paper's design, with a coarse model.
-json small_run(const std::string& file) {
+Results small_run(const std::string& file) {
   Problem p = load_problem(kProblems + "/" + file);
   json doc = p.raw;
   doc["model"]["workspace"] = {{"ny", 8}, {"ntheta", 4}, {"area_rel_tol", 0.01}, {"max_depth", 3}};
@@ -207,80 +190,84 @@ json small_run(const std::string& file) {
   p.file = kProblems + "/" + file;
   const SearchSpec s = parse_search(p);
   SearchOutcome out = run_search(p, s, RunOptions{1});
-  const auto ref = report_reference(p, s, &out);
-  return results_json(p, s, out, ref, RunOptions{});
+  auto ref = report_reference(p, s, &out);
+  return make_results(p, s, std::move(out), std::move(ref), RunOptions{});
 }
 
 }  // namespace
 
 TEST(Reasons, ASelectedDesignThatFailsADefaultCheckIsNeverShownAdmissible) {
-  const json on = small_run("zhang2020.json"), off = small_run("zhang2020-as-published.json");
+  const Results on = small_run("zhang2020.json"), off = small_run("zhang2020-as-published.json");
+  const json jon = to_json(on), joff = to_json(off);
   // Defaults on: every admissible design passes them and has no reason; every other has one.
-  for (const json& d : on.at("designs")) {
+  for (std::size_t i = 0; i < on.outcome.evaluations.size(); ++i) {
+    const json& d = jon.at("designs").at(i);
     EXPECT_EQ(d.at("admissible").get<bool>(), d.at("reasons").empty()) << d.at("design");
-    EXPECT_EQ(d.at("admissible").get<bool>(), failed_default_checks(on, d).empty()) << d.at("design");
+    EXPECT_EQ(d.at("admissible").get<bool>(), failed_default_checks(on, i).empty()) << d.at("design");
   }
-  ASSERT_FALSE(on.at("selected").is_null());
-  const json& sel_on = on.at("designs").at(on.at("selected").at("id").get<std::size_t>());
-  EXPECT_EQ(admissibility_text(on, sel_on), "yes");
-  EXPECT_EQ(on.at("default_constraints").at("on"), true);
+  ASSERT_TRUE(on.outcome.selected);
+  EXPECT_EQ(admissibility_text(on, *on.outcome.selected), "yes");
+  EXPECT_EQ(jon.at("default_constraints").at("on"), true);
   // The paper's design fails working_length_inner (MANUFACTURABILITY.md: 29.96 mm on the
   // inner side against L_n = 43.5 mm): with the defaults on it is out, with that reason.
-  const json& paper_on = on.at("designs").at(on.at("reference").at("id").get<std::size_t>());
+  const json& paper_on = jon.at("designs").at(jon.at("reference").at("id").get<std::size_t>());
   EXPECT_FALSE(paper_on.at("admissible").get<bool>());
   ASSERT_FALSE(paper_on.at("reasons").empty());
   EXPECT_EQ(paper_on.at("reasons")[0].at("name"), "working_length_inner");
   EXPECT_EQ(paper_on.at("reasons")[0].at("kind"), "default_check");
   // Switched off (as the paper ran it): the results say so, and a design admissible only
   // because of it is never shown as plainly admissible.
-  EXPECT_EQ(off.at("default_constraints").at("on"), false);
-  EXPECT_EQ(off.at("default_constraints").at("switch"), "/checks/default_constraints");
+  EXPECT_EQ(joff.at("default_constraints").at("on"), false);
+  EXPECT_EQ(joff.at("default_constraints").at("switch"), "/checks/default_constraints");
   bool seen = false;
-  for (const json& d : off.at("designs"))
-    if (d.at("admissible").get<bool>() && !failed_default_checks(off, d).empty()) {
+  for (std::size_t i = 0; i < off.outcome.evaluations.size(); ++i)
+    if (off.outcome.admissible[i] && !failed_default_checks(off, i).empty()) {
       seen = true;
-      EXPECT_EQ(admissibility_text(off, d).rfind("yes, with the default checks off (fails ", 0), 0u) << admissibility_text(off, d);
+      EXPECT_EQ(admissibility_text(off, i).rfind("yes, with the default checks off (fails ", 0), 0u) << admissibility_text(off, i);
     }
   EXPECT_TRUE(seen) << "the small product holds designs that go solid";
   const std::string v = verdict(off);
   EXPECT_NE(v.find("SWITCHED OFF by /checks/default_constraints = false"), std::string::npos) << v;
-  const json& sel_off = off.at("designs").at(off.at("selected").at("id").get<std::size_t>());
-  if (!failed_default_checks(off, sel_off).empty())
+  if (!failed_default_checks(off, *off.outcome.selected).empty())
     EXPECT_NE(v.find("admissible only because the default checks are off"), std::string::npos) << v;
 }
 
-// Bug caught: a reference whose A_w is 0 has a null A_w_relative in its margin (results.cpp,
-// margin: no ratio to 0), and the verdict read it as a number (a raw nlohmann type_error,
-// "internal error", on a file springopt wrote itself). The fuzzed results loader found the
-// neighbourhood of this; the margin with a null ratio is what the writer produces.
+// Bug caught: a reference whose A_w is 0 has no ratio in its margin (no ratio to 0), and
+// the verdict once read the missing ratio as a number (a raw nlohmann type_error,
+// "internal error", on a file springopt wrote itself).
 TEST(Reasons, VerdictAcceptsAReferenceMarginWithoutARatio) {
-  json on = small_run("zhang2020.json");
-  ASSERT_FALSE(on.at("reference").is_null());
-  ASSERT_FALSE(on.at("reference").at("is_selected").get<bool>());
-  on["reference"]["margin_of_selected"] = {{"A_w", 0.01}, {"A_w_relative", nullptr}, {"A_w_tied", false}};
+  Results on = small_run("zhang2020.json");
+  ASSERT_TRUE(on.reference);
+  ASSERT_FALSE(on.reference->is_selected);
+  on.outcome.evaluations[on.reference->id].workspace.A_w = 0.0;
   const std::string v = verdict(on);
-  EXPECT_NE(v.find(", 0.01 m·rad below the selected design."), std::string::npos) << v;
+  const double lead = on.outcome.evaluations[*on.outcome.selected].workspace.A_w;
+  std::ostringstream want;
+  want.precision(3);
+  want << ", " << lead << " m·rad below the selected design.";
+  EXPECT_NE(v.find(want.str()), std::string::npos) << v;
 }
 
 TEST(Reasons, SummaryAndVerdictNameTheSelectionTheRunnerUpTheReferenceAndTheTopReasons) {
-  const json on = small_run("zhang2020.json");
-  const std::string text = results_summary(on);
-  EXPECT_EQ(text.rfind("Verdict: select " + design_text(on.at("selected").at("design")), 0), 0u) << text;
-  if (!on.at("runner_up").is_null())
-    EXPECT_NE(text.find("It leads the runner-up " + design_text(on.at("runner_up").at("design"))), std::string::npos) << text;
+  const Results on = small_run("zhang2020.json");
+  const std::string text = summary(on);
+  EXPECT_EQ(text.rfind("Verdict: select " + design_text(on.outcome.evaluations[*on.outcome.selected].design), 0), 0u) << text;
+  if (on.outcome.runner_up)
+    EXPECT_NE(text.find("It leads the runner-up " + design_text(on.outcome.evaluations[*on.outcome.runner_up].design)), std::string::npos) << text;
   EXPECT_NE(text.find("The paper's choice (n=10,material=4,R=0.015,r=0.0015): not admissible, fails working_length_inner"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("The default constraints (solid_length, working_length_inner, solid_stress) are on."),
             std::string::npos);
-  ASSERT_FALSE(on.at("reasons_summary").empty());
-  const json& top = on.at("reasons_summary")[0];
+  const json jon = to_json(on);
+  ASSERT_FALSE(jon.at("reasons_summary").empty());
+  const json& top = jon.at("reasons_summary")[0];
   EXPECT_NE(text.find(std::to_string(top.at("designs").get<int>()) + " × " + top.at("rule").get<std::string>()),
             std::string::npos)
       << text;
   // The counts agree with the designs' own reasons.
   std::size_t n = 0;
-  for (const json& d : on.at("designs"))
+  for (const json& d : jon.at("designs"))
     for (const json& r : d.at("reasons"))
       if (r.at("rule") == top.at("rule") && r.at("status") == top.at("status")) {
         ++n;

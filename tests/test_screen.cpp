@@ -13,10 +13,12 @@
 
 #include "paper_fixture.hpp"
 #include "springopt/manufacturing.hpp"
-#include "springopt/results.hpp"
+#include "results_support.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/screen.hpp"
 
 using namespace springopt;
+using namespace springopt::testing;
 using springopt::testing::paper_joint;
 using springopt::testing::paper_limits;
 using springopt::testing::paper_spring;

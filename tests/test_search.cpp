@@ -29,7 +29,8 @@
 #include "springopt/manufacturing.hpp"
 #include "springopt/pareto.hpp"
 #include "springopt/problem.hpp"
-#include "springopt/results.hpp"
+#include "results_support.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/search.hpp"
 #include "springopt/selection.hpp"
 #include "springopt/types.hpp"
@@ -59,6 +60,7 @@ const json kCoarse = {{"ny", 8}, {"ntheta", 4}, {"area_rel_tol", 0.01}, {"max_de
 
 using springopt::testing::error_of;
 using springopt::testing::TempDir;
+using springopt::testing::results_json;
 
 // The paper's procedure (no maker's check as a constraint): these tests are about the search
 // mechanics; tests/test_reasons.cpp covers the default constraints of problems/zhang2020.json.
@@ -550,8 +552,8 @@ TEST(RunSearch, ConstraintNoDesignMeetsGivesNoSelection) {
   EXPECT_TRUE(j.at("stages").at(0).at("selected").is_null());
   ASSERT_TRUE(ref.has_value());
   EXPECT_FALSE(j.at("reference").contains("margin_of_selected"));
-  const std::string summary = results_summary(j);
-  EXPECT_NE(summary.find("no admissible design"), std::string::npos) << summary;
+  const std::string text = summary(make_results(p, s, out, ref, quiet()));
+  EXPECT_NE(text.find("no admissible design"), std::string::npos) << text;
 }
 
 TEST(RunSearch, UndefinedFigureFailsEveryConstraintAndRanksWorst) {
@@ -1022,8 +1024,8 @@ TEST(NloptSearchKnownBugs, CheckConstraintInAContinuousSearch) {
 
 // ---- The results document -------------------------------------------------------------------
 
-/// The text results_summary writes for a design.
-std::string design_text(const Design& d) {
+/// The text summary writes for a design (an oracle of its own, not design_text).
+std::string summary_design_text(const Design& d) {
   std::ostringstream s;
   s << "n=" << d.n << ",material=" << d.material << ",R=" << d.R << ",r=" << d.r;
   if (d.H0) s << ",H0=" << *d.H0;
@@ -1177,12 +1179,12 @@ TEST(Results, SummaryNamesTheSelectedDesign) {
   const SearchSpec s = parse_search(p);
   SearchOutcome out = run_search(p, s, quiet());
   const auto ref = report_reference(p, s, &out);
-  const std::string text = results_summary(results_json(p, s, out, ref, quiet()));
+  const std::string text = summary(make_results(p, s, out, ref, quiet()));
   ASSERT_TRUE(out.selected && out.runner_up);
   EXPECT_NE(text.find("problem zhang2020-as-published: 8 designs evaluated (enumerate)"), std::string::npos) << text;
-  EXPECT_NE(text.find("selected: " + design_text(out.evaluations[*out.selected].design)), std::string::npos) << text;
+  EXPECT_NE(text.find("selected: " + summary_design_text(out.evaluations[*out.selected].design)), std::string::npos) << text;
   EXPECT_NE(text.find("optimal set (" + std::to_string(out.optimal_set.size()) + "):"), std::string::npos) << text;
-  EXPECT_NE(text.find("runner-up: " + design_text(out.evaluations[*out.runner_up].design)), std::string::npos) << text;
+  EXPECT_NE(text.find("runner-up: " + summary_design_text(out.evaluations[*out.runner_up].design)), std::string::npos) << text;
   EXPECT_NE(text.find("the paper's choice: n=10,material=4,R=0.015,r=0.0015"), std::string::npos) << text;
 }
 
@@ -1193,29 +1195,29 @@ TEST(Results, LoadResultsChecksFormatAndVersion) {
   SearchOutcome out = run_search(p, s, quiet());
   json j = results_json(p, s, out, report_reference(p, s, &out), quiet());
   const std::string good = dir.write("good.json", j.dump(1));
-  EXPECT_EQ(load_results(good), j);
+  EXPECT_EQ(load_results_document(good), j);
 
   json other = j;
   other["format"] = "springopt-results/9";
   const std::string v2 = dir.write("v9.json", other.dump());
-  EXPECT_THROW_MSG(load_results(v2), v2 + ": /format: value \"springopt-results/9\": unsupported results format (this "
+  EXPECT_THROW_MSG(load_results_document(v2), v2 + ": /format: value \"springopt-results/9\": unsupported results format (this "
                                           "springopt reads \"springopt-results/2\" and \"springopt-results/1\")");
   const std::string problem = kProblems + "/zhang2020.json";
-  EXPECT_THROW_MSG(load_results(problem), problem + ": /format: value \"springopt-problem/1\": unsupported results "
+  EXPECT_THROW_MSG(load_results_document(problem), problem + ": /format: value \"springopt-problem/1\": unsupported results "
                                                     "format (this springopt reads \"springopt-results/2\" and \"springopt-results/1\")");
   const std::string plain = dir.write("plain.json", R"({"designs": []})");
-  EXPECT_THROW_MSG(load_results(plain), plain + ": /format: value (missing): not a springopt results file (no "
+  EXPECT_THROW_MSG(load_results_document(plain), plain + ": /format: value (missing): not a springopt results file (no "
                                                 "\"format\": \"springopt-results/2\")");
   const std::string array = dir.write("array.json", "[1, 2]");
-  EXPECT_THROW_MSG(load_results(array), array + ": /format: value [1,2]: not a springopt results file (no \"format\": "
+  EXPECT_THROW_MSG(load_results_document(array), array + ": /format: value [1,2]: not a springopt results file (no \"format\": "
                                                 "\"springopt-results/2\")");
   json partial = j;
   partial.erase("designs");
   const std::string nodesigns = dir.write("nodesigns.json", partial.dump());
-  EXPECT_THROW_MSG(load_results(nodesigns), nodesigns + ": /designs: value (missing): required field is missing");
+  EXPECT_THROW_MSG(load_results_document(nodesigns), nodesigns + ": /designs: value (missing): required field is missing");
   const std::string broken = dir.write("broken.json", "{\"format\": ");
-  EXPECT_EQ(error_of([&] { load_results(broken); }).rfind(broken + ": malformed JSON: ", 0), 0u);
-  EXPECT_THROW_MSG(load_results(kProblems + "/none.json"), kProblems + "/none.json: cannot open file for reading");
+  EXPECT_EQ(error_of([&] { load_results_document(broken); }).rfind(broken + ": malformed JSON: ", 0), 0u);
+  EXPECT_THROW_MSG(load_results_document(kProblems + "/none.json"), kProblems + "/none.json: cannot open file for reading");
 }
 
 TEST(Results, EvaluationRoundTripsThroughJson) {

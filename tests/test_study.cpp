@@ -22,10 +22,12 @@
 
 #include "springopt/evaluate.hpp"
 #include "springopt/io/json_util.hpp"
-#include "springopt/results.hpp"
+#include "results_support.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/search.hpp"
 
 using namespace springopt;
+using namespace springopt::testing;
 
 namespace {
 

@@ -93,16 +93,17 @@ struct Verdict {
 std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, const SearchSpec& s,
                                         const SearchOutcome& out);
 
-/// A search outcome rebuilt from a results file (springopt-results/1): the problem from its
-/// embedded document (catalogues resolved against the recorded problem file's folder), the
-/// designs and their figures as written, each stage's members, and the selections
-/// recomputed from those figures with the problem's rule (as `springopt merge` does).
+/// A search outcome rebuilt from a results file read back (io::load_results, with its
+/// problem): the designs and their figures as written, each stage's members, and the
+/// selections recomputed from those figures with the problem's rule (as `springopt merge`
+/// does), so that a check of a file never trusts the decisions it records.
 struct RebuiltRun {
   Problem problem;
   SearchSpec spec;
   SearchOutcome out;
 };
-RebuiltRun rebuild_from_results(const nlohmann::json& results, const std::string& file);
+struct Results;
+RebuiltRun rebuild_from_results(const Results& results);
 
 /// One line per verdict: "[pass] id: expected …; found …; margin …; rule …".
 std::string verdict_lines(const std::vector<Verdict>& v);

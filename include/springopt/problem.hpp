@@ -49,6 +49,7 @@ struct Problem {
   /// validated by those layers; null when absent.
   nlohmann::json search;
   nlohmann::json raw;            ///< the whole document as read
+  std::string document;          ///< the whole document as read, as compact JSON text (dump())
 };
 
 /// Loads and validates a problem file. A catalogue named in it is resolved relative to

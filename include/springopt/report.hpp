@@ -17,6 +17,7 @@
 
 #include "springopt/parallel.hpp"
 #include "springopt/problem.hpp"
+#include "springopt/results.hpp"
 
 namespace springopt {
 
@@ -34,20 +35,15 @@ struct ReportOptions {
   std::string results_file;       ///< shown in the HTML ("" if unknown)
 };
 
-/// The problem the design figures are re-evaluated in, or why there is none. Built by
-/// report_problem(); a default-constructed one has no problem and says so.
+/// The problem the design figures are re-evaluated in, or why there is none: the
+/// Results' problem, problem_source and problem_notes (io::load_results with
+/// problem_optional); a default-constructed one has no problem and says so.
 struct ReportProblem {
   std::optional<Problem> problem;
   std::string source = "report_problem() was not called";  ///< where it came from
   std::vector<std::string> notes;  ///< why it is missing, or how it differs from the record
 };
 
-/// The problem of a results document: from `problem_file` when given (load errors are
-/// InputErrors: the user asked for that file), else parsed from /problem/document with
-/// catalogue paths resolved against the folder of /problem/file (relative to the current
-/// directory). A recorded problem that cannot be parsed (e.g. its catalogue is not found)
-/// gives no problem and a note that says why and suggests --problem.
-ReportProblem report_problem(const nlohmann::json& results, const std::optional<std::string>& problem_file);
 
 /// The design parameters (n, material, R, r, H0; in that order) that take more than one
 /// value among the designs `ids` of the results' "designs" array. H0 is the spring's
@@ -104,14 +100,14 @@ std::string find_program(const std::string& program);
 /// Writes the report of `results` (as load_results returns it) into the existing folder
 /// `dir`, running gnuplot for each figure and checking that it wrote both files.
 /// Throws std::runtime_error when gnuplot fails (with its messages).
-ReportOutcome write_report(const nlohmann::json& results, const ReportProblem& problem,
+ReportOutcome write_report(const Results& typed, const nlohmann::json& results, const ReportProblem& problem,
                            const ReportOptions& o, const std::string& dir);
 
 /// write_report() into DIR.tmp-PID, then renamed to `dir`: an existing `dir` is replaced
 /// only on success, and only if it is empty or an earlier report (it holds the marker
 /// file .springopt-report); otherwise InputError before any work. On failure the
 /// temporary folder is removed and `dir` is left as it was.
-ReportOutcome write_report_folder(const nlohmann::json& results, const ReportProblem& problem,
+ReportOutcome write_report_folder(const Results& typed, const nlohmann::json& results, const ReportProblem& problem,
                                   const ReportOptions& o, const std::string& dir);
 
 }  // namespace springopt

@@ -21,3 +21,13 @@ std::vector<std::string> names_of(const Rows& rows, Name name) {
 }
 
 }  // namespace springopt
+
+namespace springopt {
+
+/// x as the results file's JSON writer prints it: the shortest digits that read back as x,
+/// in fixed notation when the decimal exponent n (x = 0.d₁d₂… × 10ⁿ) lies in (−4, 15]
+/// ("1753812345.678", "0.001234", "15.0"), else "1.5e-05", "2.5e+20"; "null" when x is
+/// not finite.
+std::string json_number_text(double x);
+
+}  // namespace springopt

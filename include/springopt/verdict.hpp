@@ -1,30 +1,28 @@
 // The verdict that leads the summary and the report (docs/RESULTS-FORMAT.md, "Verdict"):
 // one paragraph on the selected part, its margin over the runner-up, its failed or advisory
 // checks, the default constraints and where the reference design stands; and the counts of
-// why the other designs are out. Everything is read from a results document, so a report of
-// an old file says what it can and names what the file does not record.
+// why the other designs are out. A pure function of the Results.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "springopt/results.hpp"
 
 namespace springopt {
 
 /// One paragraph, plain text, no line breaks.
-std::string verdict(const nlohmann::json& results);
+std::string verdict(const Results& r);
 
-/// The default maker's checks (results /default_constraints/checks) that `design` (an entry
-/// of /designs) does not pass; empty when the file records none.
-std::vector<std::string> failed_default_checks(const nlohmann::json& results, const nlohmann::json& design);
+/// The default maker's checks (default_constraint_checks()) that design `id` does not pass.
+std::vector<std::string> failed_default_checks(const Results& r, std::size_t id);
 
 /// "yes", "no", or, for a design admissible only because the default constraints are
 /// switched off, "yes, with the default checks off (fails working_length_inner)".
-std::string admissibility_text(const nlohmann::json& results, const nlohmann::json& design);
+std::string admissibility_text(const Results& r, std::size_t id);
 
-/// "1603 working_length_inner: ...; 707 solid_stress: ... (not_evaluable); ..." for the
-/// `top` most frequent reasons of /reasons_summary ("" when there is none).
-std::string top_reasons_text(const nlohmann::json& results, std::size_t top = 4);
+/// "1603 × working_length_inner: ...; 707 × solid_stress: ... (not_evaluable); ..." for the
+/// `top` most frequent reasons (reason_counts; "" when there is none).
+std::string top_reasons_text(const Results& r, std::size_t top = 4);
 
 }  // namespace springopt

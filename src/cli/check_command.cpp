@@ -9,8 +9,8 @@
 #include "progress.hpp"
 #include "springopt/expect.hpp"
 #include "springopt/io/json_util.hpp"
-#include "springopt/results.hpp"
-#include "springopt/run_record.hpp"
+#include "springopt/io/results.hpp"
+#include "springopt/io/run_record.hpp"
 
 namespace springopt::cli {
 int run_check(int argc, char** argv) {
@@ -41,8 +41,7 @@ int run_check(int argc, char** argv) {
   nlohmann::json expect_block;
   std::string expect_where = file;
   if (is_results) {
-    load_results(file);  // format and required fields
-    run = rebuild_from_results(doc, file);
+    run = rebuild_from_results(load_results(file));  // format, required fields, then the problem
     const nlohmann::json& pd = doc.at("problem").at("document");
     if (pd.contains("expect")) expect_block = pd.at("expect"), expect_where = file + " (embedded problem)";
   } else {
@@ -62,9 +61,9 @@ int run_check(int argc, char** argv) {
     RunOptions ro;
     ro.threads = a.integer("threads", 1, 1024).value_or(0);
     ro.progress = stderr_progress(a.flag("quiet"));
-    run.out = run_search(run.problem, run.spec, ro);
-    const auto ref = report_reference(run.problem, run.spec, &run.out);
-    if (a.value("out")) results = results_json(run.problem, run.spec, run.out, ref, ro);
+    Results r = run_study(run.problem, run.spec, ro);
+    if (a.value("out")) results = to_json(r);
+    run.out = std::move(r.outcome);
   }
   const std::vector<Verdict> v = check_expectations(ex, run.spec, run.out);
   std::size_t failing = 0, known = 0, pass = 0;

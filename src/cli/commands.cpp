@@ -13,8 +13,8 @@
 #include "springopt/evaluate.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
-#include "springopt/results.hpp"
-#include "springopt/run_record.hpp"
+#include "springopt/io/results.hpp"
+#include "springopt/io/run_record.hpp"
 #include "springopt/search.hpp"
 #include "springopt/io/values.hpp"
 
@@ -187,15 +187,13 @@ int run_optimise(int argc, char** argv) {
     ro.shard_index = static_cast<int>(*k);
     ro.shard_count = static_cast<int>(*n);
   }
-  SearchOutcome out = run_search(p, spec, ro);
-  const auto ref = report_reference(p, spec, &out);
-  const nlohmann::json j = results_json(p, spec, out, ref, ro);
-  const std::string text = j.dump(1) + "\n";
+  const Results r = run_study(p, spec, ro);
+  const std::string text = to_json(r).dump(1) + "\n";
   emit(a, text);
   if (auto file = a.value("out")) {  // threads and timings go beside the result (run_record.hpp)
-    const nlohmann::json run = optimise_run_record(out, ro, text);
+    const nlohmann::json run = optimise_run_record(r.outcome, ro, text);
     write_file_atomically(run_record_file(*file), run.dump(1) + "\n");
-    std::fputs(results_summary(j, run).c_str(), stdout);
+    std::fputs(summary(r, r.outcome.wall_s).c_str(), stdout);
   }
   return 0;
 }
@@ -207,13 +205,17 @@ int run_merge(int argc, char** argv) {
   if (a.positional.empty()) throw InputError("merge needs the partial result files (see springopt merge --help)");
   if (!a.value("out")) throw InputError("merge needs --out RESULTS.json");
   const auto t0 = std::chrono::steady_clock::now();
-  const nlohmann::json j = merge_result_files(a.positional);
-  const std::string text = j.dump(1) + "\n";
+  std::vector<Results> parts;
+  ResultsReadOptions ro;
+  ro.recreate_problem = false;  // merge checks the record first, then re-creates it once
+  for (const std::string& f : a.positional) parts.push_back(load_results(f, ro));
+  const Results r = merge(std::move(parts));
+  const std::string text = to_json(r).dump(1) + "\n";
   emit(a, text);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const nlohmann::json run = merge_run_record(a.positional, wall, text);
   write_file_atomically(run_record_file(*a.value("out")), run.dump(1) + "\n");
-  std::fputs(results_summary(j, run).c_str(), stdout);
+  std::fputs(summary(r, wall).c_str(), stdout);
   return 0;
 }
 

@@ -11,8 +11,8 @@
 #include "springopt/io/json_util.hpp"
 #include "springopt/output_file.hpp"
 #include "springopt/report.hpp"
-#include "springopt/results.hpp"
-#include "springopt/run_record.hpp"
+#include "springopt/io/results.hpp"
+#include "springopt/io/run_record.hpp"
 #include "springopt/types.hpp"
 
 namespace springopt::cli {
@@ -48,7 +48,11 @@ int run_report(int argc, char** argv) {
   if (gnuplot.empty()) throw InputError("gnuplot not found: install it with `apt-get install gnuplot-nox`");
   o.gnuplot = gnuplot;
 
-  nlohmann::json results = load_results(a.positional[0]);
+  nlohmann::json results = load_results_document(a.positional[0]);
+  ResultsReadOptions ro;
+  ro.problem_file = a.value("problem");
+  ro.problem_optional = true;  // the report says what it cannot draw without it
+  const Results typed = results_from_json(results, a.positional[0], ro);
   // Threads and timings are run metadata, in the run record beside the file (run_record.hpp).
   if (const auto run = matching_run_record(a.positional[0])) {
     results["timing"] = run->at("timing");
@@ -59,10 +63,13 @@ int run_report(int argc, char** argv) {
     throw InputError(input_error_message(a.positional[0], "/search/shard", shard,
                                          "is shard " + shard.at("index").dump() + " of " + shard.at("count").dump() +
                                              ", a partial result: combine the shards with 'springopt merge' and report that"));
-  const ReportProblem problem = report_problem(results, a.value("problem"));
+  ReportProblem problem;
+  problem.problem = typed.problem;
+  problem.source = typed.problem_source;
+  problem.notes = typed.problem_notes;
   for (const std::string& n : problem.notes) std::fprintf(stderr, "springopt report: warning: %s\n", n.c_str());
 
-  const ReportOutcome r = write_report_folder(results, problem, o, *out);
+  const ReportOutcome r = write_report_folder(typed, results, problem, o, *out);
   std::string shown = *out;
   while (shown.size() > 1 && shown.back() == '/') shown.pop_back();
   std::printf("report written to %s/index.html: %zu figures (PNG and SVG), %.2f s\n", shown.c_str(), r.figures.size(), r.wall_s);

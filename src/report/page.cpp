@@ -84,12 +84,12 @@ const char* kCss =
 
 }  // namespace
 
-ReportOutcome write_report(const json& results, const ReportProblem& rp, const ReportOptions& o, const std::string& dir_name) {
+ReportOutcome write_report(const Results& typed, const json& results, const ReportProblem& rp, const ReportOptions& o, const std::string& dir_name) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(dir_name);
   ReportOutcome out;
   std::vector<Row> rows = rows_of(results.at("designs"));
-  for (Row& r : rows) r.admissible_text = admissibility_text(results, results.at("designs").at(r.id));
+  for (Row& r : rows) r.admissible_text = admissibility_text(typed, r.id);
   {
     std::set<std::size_t> members;
     for (const json& st : results.at("stages"))
@@ -135,7 +135,7 @@ ReportOutcome write_report(const json& results, const ReportProblem& rp, const R
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Design review: " << html(name)
     << " (springopt)</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n";
   h << "<h1>Design review of the spring of a cable-driven hybrid joint: " << html(name) << "</h1>\n";
-  h << "<p class=\"verdict\"><strong>" << html(verdict(results)) << "</strong></p>\n";
+  h << "<p class=\"verdict\"><strong>" << html(verdict(typed)) << "</strong></p>\n";
   const json& pr = results.at("problem");
   const json doc = pr.is_object() ? pr.value("document", json::object()) : json::object();
   if (doc.is_object() && doc.contains("description") && doc.at("description").is_string())

@@ -38,8 +38,5 @@ nlohmann::json front_json(const SearchSpec& s, const SearchOutcome& out);
 nlohmann::json to_json(const Exclusion& x);
 nlohmann::json to_json(const std::vector<Exclusion>& xs);
 
-/// Counts of the reasons over the designs of a results file, most frequent first:
-/// [{"rule", "kind", "name", "designs"}]; `designs` counts each design once per rule.
-nlohmann::json reason_counts(const nlohmann::json& designs);
 
 }  // namespace springopt

@@ -43,21 +43,12 @@ bool is_compact(const nlohmann::json& row);
 /// are made of). InputError "FILE: /designs/I/figures/F: value V: RULE" otherwise.
 void check_compact_rows(const nlohmann::json& results, const std::string& file);
 
-/// merge: the "detail" ("compact" or "full"; "full" for springopt-results/1) the parts were
-/// written with. InputError naming the file when the parts differ.
-std::string part_detail(const std::vector<nlohmann::json>& parts, const std::vector<std::string>& files);
-
-/// Where a merged design comes from: the part (index into the parts) and its id there.
-struct PartRow {
-  std::size_t part = 0, id = 0;
-};
-
-/// merge: InputError when a design the merged result `merged` keeps in full detail is a
-/// compact row in its part (its detail was not kept there, and the merge must not invent
-/// it): "FILE: /designs/ID: value {design}: RULE" with what the design is in the merged
-/// result and how to run the shards instead (docs/PERFORMANCE.md, "Compact rows and merge").
-/// `compact[part][id]`: the design of the part's row `id` when that row is compact, else null.
-void require_full_detail(const nlohmann::json& merged, const std::vector<std::vector<nlohmann::json>>& compact,
-                         const std::vector<std::string>& files, const std::vector<PartRow>& source);
+/// merge: throws the InputError for design `id` of the merged document `merged`, which
+/// needs full detail but is the compact row `part_id` of `part_file` (its detail was not
+/// kept, and the merge must not invent it): "FILE: /designs/ID: value {design}: RULE" with
+/// what the design is in the merged result and how to run the shards instead
+/// (docs/PERFORMANCE.md, "Compact rows and merge").
+[[noreturn]] void require_full_detail(const nlohmann::json& merged, const std::string& part_file, std::size_t part_id,
+                                      const nlohmann::json& design, std::size_t id);
 
 }  // namespace springopt

@@ -1,5 +1,5 @@
 // Compact rows of a results file (compact_rows.hpp, docs/RESULTS-FORMAT.md).
-#include "springopt/compact_rows.hpp"
+#include "springopt/io/compact_rows.hpp"
 
 #include <cmath>
 #include <set>
@@ -8,7 +8,7 @@
 #include "springopt/figures.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/reasons.hpp"
-#include "springopt/results.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/io/values.hpp"
 
 namespace springopt {
@@ -85,12 +85,7 @@ json design_rows(const Problem& p, const SearchSpec& s, const SearchOutcome& out
     d.erase("timing_s");  // run metadata: in the run record (run_record.hpp), not the result
     d["id"] = i;
     d["admissible"] = static_cast<bool>(out.admissible[i]);
-    json reasons = to_json(exclusions(s, e));
-    if (!out.admissible[i] && reasons.empty())  // appended after the search (the reference)
-      reasons.push_back({{"kind", "not_searched"}, {"name", "search space"}, {"value", nullptr}, {"limit", nullptr},
-                         {"relation", ""}, {"status", "fail"}, {"source", "/reference"},
-                         {"rule", "not a member of the search space (evaluated as the reference only)"}});
-    d["reasons"] = std::move(reasons);
+    d["reasons"] = to_json(design_reasons(s, out, i));
     if (full[i]) {
       d["datasheet"] = to_json(datasheet(p, e));
       d["advisories"] = to_json(advisories(s, e));
@@ -127,16 +122,6 @@ void check_compact_rows(const json& results, const std::string& file) {
   }
 }
 
-std::string part_detail(const std::vector<json>& parts, const std::vector<std::string>& files) {
-  const auto detail = [](const json& part) { return part.at("search").value("detail", std::string("full")); };
-  for (std::size_t i = 1; i < parts.size(); ++i)
-    if (detail(parts[i]) != detail(parts[0]))
-      throw InputError(input_error_message(files[i], "/search/detail", json(detail(parts[i])),
-                                           "differs from " + files[0] + "'s \"" + detail(parts[0]) +
-                                               "\": run every shard with the same detail (--full-detail or not)"));
-  return detail(parts[0]);
-}
-
 namespace {
 
 // What the merged result makes of design `id`, in words, for the message.
@@ -157,19 +142,14 @@ std::string role_of(const json& j, std::size_t id) {
 
 }  // namespace
 
-void require_full_detail(const json& merged, const std::vector<std::vector<json>>& compact,
-                         const std::vector<std::string>& files, const std::vector<PartRow>& source) {
-  const json& designs = merged.at("designs");
-  for (std::size_t i = 0; i < source.size() && i < designs.size(); ++i) {
-    const json& design = compact[source[i].part].at(source[i].id);
-    if (is_compact(designs[i]) || design.is_null()) continue;
-    throw InputError(input_error_message(
-        files[source[i].part], "/designs/" + std::to_string(source[i].id), design,
-        "a compact row, but the merged result needs this design in full detail (design " + std::to_string(i) + ", " +
-            role_of(merged, i) +
-            "): its shard did not keep it, because under the error-estimate tie rule a design outside a shard's "
-            "optimal set can be in the merged one; run the shards again with --full-detail (docs/PERFORMANCE.md)"));
-  }
+void require_full_detail(const json& merged, const std::string& part_file, std::size_t part_id, const json& design,
+                         std::size_t id) {
+  throw InputError(input_error_message(
+      part_file, "/designs/" + std::to_string(part_id), design,
+      "a compact row, but the merged result needs this design in full detail (design " + std::to_string(id) + ", " +
+          role_of(merged, id) +
+          "): its shard did not keep it, because under the error-estimate tie rule a design outside a shard's "
+          "optimal set can be in the merged one; run the shards again with --full-detail (docs/PERFORMANCE.md)"));
 }
 
 }  // namespace springopt

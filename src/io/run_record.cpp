@@ -1,5 +1,5 @@
 // The run record beside a results file (run_record.hpp, docs/RESULTS-FORMAT.md).
-#include "springopt/run_record.hpp"
+#include "springopt/io/run_record.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,188 @@
+// to_json(Results): the results document (docs/RESULTS-FORMAT.md).
+#include <algorithm>
+#include <cmath>
+
+#include "springopt/front_selection.hpp"
+#include "springopt/io/compact_rows.hpp"
+#include "springopt/io/json_util.hpp"
+#include "springopt/io/results.hpp"
+#include "springopt/io/values.hpp"
+#include "springopt/nsga2_search.hpp"
+#include "springopt/reasons.hpp"
+
+namespace springopt {
+namespace {
+
+using json = nlohmann::json;
+
+json id_or_null(const std::optional<std::size_t>& i) { return i ? json(*i) : json(); }
+
+json margin(const SearchSpec& s, const Evaluation& a, const Evaluation& b) {
+  json m;
+  for (const FigureMargin& f : margins(s, a, b)) {
+    m[f.figure] = number_or_null(f.difference);
+    m[f.figure + "_relative"] = number_or_null(f.relative);
+    m[f.figure + "_tied"] = f.tied;
+  }
+  return m;
+}
+
+json reasons_summary(const SearchSpec& s, const SearchOutcome& out) {
+  json a = json::array();
+  for (const ReasonCount& r : reason_counts(s, out))
+    a.push_back({{"rule", r.rule}, {"kind", r.kind}, {"name", r.name}, {"status", r.status}, {"designs", r.designs}});
+  return a;
+}
+
+json brief(const Evaluation& e, std::size_t id) {
+  return {{"id", id}, {"design", to_json(e.design)}, {"A_w", e.workspace.A_w},
+          {"A_w_error", e.workspace.A_w_error}, {"A_xy", e.workspace.A_xy},
+          {"min_fJ", std::isfinite(e.workspace.min_fJ) ? json(e.workspace.min_fJ) : json()}};
+}
+
+json constraint_json(const FigureConstraint& c) {
+  json cj = c.check.empty() ? json{{"figure", c.figure}, {"op", c.at_least ? ">=" : "<="}, {"value", c.value}}
+                            : json{{"check", c.check}};
+  cj["source"] = c.source;
+  cj["default"] = c.is_default;
+  return cj;
+}
+
+// How many designs pass each maker's check (the paper's study does not constrain them).
+json checks_summary(const SearchOutcome& out) {
+  json summary = json::object();
+  for (const Evaluation& e : out.evaluations)
+    for (const CheckResult& c : e.checks) {
+      json& row = summary[c.name];
+      if (row.is_null()) row = {{"pass", 0}, {"fail", 0}, {"not_evaluable", 0}, {"advisory", c.advisory}};
+      row[io::name_of(io::kCheckStatuses, c.status)] = row[io::name_of(io::kCheckStatuses, c.status)].get<int>() + 1;
+    }
+  return summary;
+}
+
+json stage_json(const StageOutcome& st) {
+  json sj = {{"name", st.name}, {"members", st.members},
+             {"tied_sets", st.selection.tied_sets}, {"optimal_set", st.selection.optimal_set},
+             {"explanation", st.selection.explanation}};
+  sj["selected"] = st.selection.selected == SelectionResult::npos ? json() : json(st.selection.selected);
+  sj["runner_up"] = id_or_null(st.selection.runner_up);
+  return sj;
+}
+
+json nlopt_json(const NloptOutcome& n) {
+  return {{"material", n.material}, {"global_algorithm", n.global_algorithm},
+          {"local_algorithm", n.local_algorithm}, {"global_result", n.global_result},
+          {"global_result_name", n.global_result_name}, {"local_result", n.local_result},
+          {"local_result_name", n.local_result_name}, {"evaluations", n.evaluations},
+          {"continuous_optimum", {{"n", n.n}, {"R", n.R}, {"r", n.r}, {"objective", n.objective}}},
+          {"snapped", n.snapped}};
+}
+
+// A design the document needs in full detail whose row is compact where it came from:
+// the detail was not kept, and the writer must not invent it.
+void require_detail(const Results& r, const json& j, const std::vector<bool>& full) {
+  for (std::size_t i = 0; i < r.compact.size() && i < full.size(); ++i) {
+    if (!r.compact[i] || !full[i]) continue;
+    const json design = to_json(r.outcome.evaluations[i].design);
+    if (i < r.origin.size() && r.origin[i].part < r.part_files.size()) {
+      require_full_detail(j, r.part_files[r.origin[i].part], r.origin[i].id, design, i);
+    } else {
+      throw InputError(input_error_message(r.file.empty() ? "results" : r.file, "/designs/" + std::to_string(i), design,
+                                           "a compact row, but the document refers to this design and needs it in full detail"));
+    }
+  }
+}
+
+}  // namespace
+
+json to_json(const InputDigest& d) {
+  return {{"role", d.role}, {"file", d.file}, {"sha256", d.sha256}, {"digest_of", d.digest_of}};
+}
+
+json to_json(const Results& r) {
+  if (!r.problem) throw std::invalid_argument("to_json(Results): the results hold no problem (" + r.problem_source + ")");
+  const Problem& p = *r.problem;
+  const SearchSpec& s = r.study;
+  const SearchOutcome& out = r.outcome;
+  json j;
+  j["format"] = kResultsFormat;
+  j["springopt_version"] = r.version;
+  j["problem"] = {{"file", r.recorded.file}, {"name", r.recorded.name}, {"document", json::parse(r.recorded.document)},
+                  {"folder", r.recorded.folder}};
+  json inputs = json::array();
+  for (const InputDigest& d : r.inputs) inputs.push_back(to_json(d));
+  j["inputs"] = std::move(inputs);
+  j["model"] = to_json(r.model);
+  j["search"] = {{"space", io::name_of(io::kSpaceKinds, s.kind)},
+                 {"source", s.space_source},
+                 {"method", io::name_of(io::kMethods, s.method)},
+                 {"shard", {{"index", r.shard_index}, {"count", r.shard_count}}},
+                 {"detail", r.full_detail ? "full" : "compact"},
+                 {"designs_evaluated", out.evaluations.size()}};
+  json objectives = json::array(), constraints = json::array();
+  for (const Objective& ob : s.objectives) objectives.push_back({{"figure", ob.figure}, {"sense", ob.maximise ? "max" : "min"}});
+  for (const FigureConstraint& c : s.constraints) constraints.push_back(constraint_json(c));
+  j["objectives"] = objectives;
+  j["constraints"] = constraints;
+  // The default maker's constraints, on or switched off (and by which key), for every reader.
+  j["default_constraints"] = {{"checks", default_constraint_checks()},
+                              {"on", r.default_constraints_on},
+                              {"switch", "/checks/default_constraints"}};
+  j["selection_rule"] = to_json(s.selection);
+
+  if (s.method == Method::nsga2) j["search"]["nsga2"] = nsga2_json(s, out);  // nsga2_search.hpp
+  if (out.screened)  // screen, then refine (screen.hpp): only written for a screened run
+    j["search"]["screen"] = {{"coarse_divisor", kCoarseDivisor}, {"designs_screened_out", out.screened_out}};
+  j["checks_summary"] = checks_summary(out);
+  json stages = json::array();
+  for (const StageOutcome& st : out.stages) stages.push_back(stage_json(st));
+  j["stages"] = stages;
+  j["pareto_front"] = out.pareto_front;
+  j["front"] = front_json(s, out);  // which set, hypervolume, knee, ε front (front_selection.hpp)
+  j["optimal_set"] = out.optimal_set;
+  if (out.selected) {
+    j["selected"] = brief(out.evaluations[*out.selected], *out.selected);
+    j["selected"]["rule"] = to_json(s.selection);
+    j["selected"]["explanation"] = out.explanation;
+  } else {
+    j["selected"] = nullptr;
+  }
+  if (out.runner_up && out.selected) {
+    j["runner_up"] = brief(out.evaluations[*out.runner_up], *out.runner_up);
+    j["runner_up"]["margin_of_selected"] = margin(s, out.evaluations[*out.selected], out.evaluations[*out.runner_up]);
+  } else {
+    j["runner_up"] = nullptr;
+  }
+  if (r.reference) {
+    const ReferenceReport& ref = *r.reference;
+    json rj = brief(out.evaluations[ref.id], ref.id);
+    rj["label"] = s.reference_label;
+    rj["in_optimal_set"] = ref.in_optimal_set;
+    rj["is_selected"] = ref.is_selected;
+    rj["evaluated_in_final_stage"] = ref.evaluated_in_final_stage;
+    if (out.selected) rj["margin_of_selected"] = margin(s, out.evaluations[*out.selected], out.evaluations[ref.id]);
+    j["reference"] = rj;
+  } else {
+    j["reference"] = nullptr;
+  }
+  if (!out.nlopt.empty()) {
+    json nl = json::array();
+    for (const NloptOutcome& n : out.nlopt) nl.push_back(nlopt_json(n));
+    j["nlopt"] = nl;
+  } else {
+    j["nlopt"] = nullptr;
+  }
+  // Last, once every part that refers to designs by id is written: full detail for those
+  // designs, a compact row for the others (compact_rows.hpp).
+  const std::size_t n = out.evaluations.size();
+  const std::vector<bool> full = r.full_detail ? std::vector<bool>(n, true) : full_detail_ids(j, n);
+  require_detail(r, j, full);
+  std::vector<bool> row_full = full;
+  for (std::size_t i = 0; i < r.compact.size() && i < n; ++i) row_full[i] = row_full[i] && !r.compact[i];
+  json designs = design_rows(p, s, out, row_full);
+  j["reasons_summary"] = reasons_summary(s, out);
+  j["designs"] = std::move(designs);
+  return j;
+}
+
+}  // namespace springopt
