@@ -73,7 +73,6 @@ add_library(springopt_lib
   src/text.cpp
   src/search/archive.cpp
   src/search/select.cpp
-  src/search/parse.cpp
   src/search/nlopt.cpp
   src/search/run.cpp
   src/screen.cpp
@@ -94,6 +93,8 @@ add_library(springopt_lib
   src/io/evaluation.cpp
   src/io/tolerance.cpp
   src/io/manufacturing.cpp
+  src/io/problem.cpp
+  src/io/search_parse.cpp
 )
 add_library(springopt::springopt ALIAS springopt_lib)
 if(SPRINGOPT_HOT_FLAGS)

@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "springopt/io/load.hpp"
 #include "springopt/catalogue.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/search.hpp"

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../tests/paper_fixture.hpp"
+#include "springopt/io/load.hpp"
 #include "springopt/search.hpp"
 
 using namespace springopt;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "springopt/io/load.hpp"
 #include "springopt/front_selection.hpp"
 #include "springopt/pareto.hpp"
 #include "springopt/pareto_metrics.hpp"

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "springopt/io/load.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/search.hpp"
 

@@ -64,7 +64,7 @@ void write_changes(nlohmann::json& doc, const nlohmann::json& now, const nlohman
 }  // namespace
 
 nlohmann::json document(const PyProblem& pp) {
-  nlohmann::json doc = pp.p.raw;
+  nlohmann::json doc = problem_document(pp.p);
   write_changes(doc, editable_fields(pp.p), pp.synced);
   return doc;
 }
@@ -200,7 +200,7 @@ void bind_problem(pyb::module_& m) {
                     [](PyProblem& pp, std::optional<Design> d) { pp.p.design = std::move(d); },
                     "the problem's /design (a copy: assign a Design to change it), or None")
       .def_property_readonly("materials", [](const PyProblem& pp) { return pp.p.materials; }, "the material catalogue (copies)")
-      .def_property_readonly("has_search", [](const PyProblem& pp) { return pp.p.raw.contains("search"); })
+      .def_property_readonly("has_search", [](const PyProblem& pp) { return problem_document(pp.p).contains("search"); })
       .def("to_dict", [](const PyProblem& pp) { return to_python(document(pp)); },
            "The problem's JSON document with the changed fields written in.")
       .def("validate", [](PyProblem& pp) { current(pp); }, "Raises InputError if a changed field breaks a rule.")

@@ -106,9 +106,10 @@ void bind_study(pyb::module_& m) {
       [](PyProblem& pp, int threads, bool progress) {
         PyResults r;
         r.problem = current(pp);
-        if (!r.problem->raw.contains("search"))
+        const nlohmann::json doc = problem_document(*r.problem);
+        if (!doc.contains("search"))
           throw InputError(r.problem->file + ": /search: value (missing): optimise needs a search section");
-        r.spec = parse_search(*r.problem);
+        r.spec = parse_study(doc, *r.problem);
         if (threads < 0 || threads > 1024)
           throw InputError("--threads \"" + std::to_string(threads) + "\": must be a decimal integer in [1, 1024]");
         r.ro.threads = threads;
@@ -164,7 +165,8 @@ void bind_study(pyb::module_& m) {
       [](const PyResults& r, std::vector<std::string> expectations, bool file_expectations) {
         const Problem& p = *r.problem;
         std::vector<Expectation> ex;
-        if (file_expectations && p.raw.contains("expect")) ex = parse_expectations(p.raw.at("expect"), p, p.file, "/expect");
+        const nlohmann::json doc = problem_document(p);
+        if (file_expectations && doc.contains("expect")) ex = parse_expectations(doc.at("expect"), p, p.file, "/expect");
         for (std::size_t i = 0; i < expectations.size(); ++i)
           ex.push_back(parse_expectation_text(expectations[i], p, static_cast<int>(i + 1)));
         if (ex.empty()) throw InputError(p.file + ": nothing to check: no /expect block and no --expect");

@@ -23,13 +23,7 @@ double utilisation(const Evaluation& e, const char* name) {
   return c->value / c->limit;
 }
 
-int grade_of(const Problem& p) {
-  if (p.raw.is_object() && p.raw.contains("tolerances") && p.raw.at("tolerances").is_object()) {
-    const nlohmann::json& g = p.raw.at("tolerances").value("grade", nlohmann::json());
-    if (g.is_number_integer() && g.get<int>() >= 1 && g.get<int>() <= 3) return g.get<int>();
-  }
-  return 2;
-}
+int grade_of(const Problem& p) { return p.tolerances ? p.tolerances->grade : 2; }
 
 }  // namespace
 

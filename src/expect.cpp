@@ -515,7 +515,7 @@ RebuiltRun rebuild_from_results(const nlohmann::json& j, const std::string& file
     const std::string pfile = j.at("problem").at("file");
     r.problem = parse_problem(j.at("problem").at("document"), pfile, folder_of(pfile));
     r.problem.file = pfile;
-    r.spec = parse_search(r.problem);
+    r.spec = parse_study(j.at("problem").at("document"), r.problem);
     for (const auto& d : j.at("designs")) r.out.evaluations.push_back(evaluation_from_json(d));
     const std::size_t n = r.out.evaluations.size();
     for (const auto& st : j.at("stages")) {

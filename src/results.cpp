@@ -85,7 +85,7 @@ nlohmann::json results_json(const Problem& p, const SearchSpec& s, const SearchO
   nlohmann::json j;
   j["format"] = kResultsFormat;
   j["springopt_version"] = SPRINGOPT_VERSION;
-  j["problem"] = {{"file", p.file}, {"name", p.name}, {"document", p.raw}, {"folder", problem_folder(p)}};
+  j["problem"] = {{"file", p.file}, {"name", p.name}, {"document", problem_document(p)}, {"folder", problem_folder(p)}};
   j["inputs"] = input_digests(p, s);
   j["model"] = to_json(p.model);
   j["search"] = {{"space", io::name_of(io::kSpaceKinds, s.kind)},

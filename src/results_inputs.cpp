@@ -6,6 +6,7 @@
 
 #include "springopt/digest.hpp"
 #include "springopt/io/json_util.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/results.hpp"
 #include "springopt/paths.hpp"
 
@@ -25,7 +26,7 @@ std::string absolute(const std::string& file) {
 
 json input_digests(const Problem& p, const SearchSpec& s) {
   json inputs = json::array();
-  inputs.push_back({{"role", "problem"}, {"file", p.file}, {"sha256", sha256_hex(p.raw.dump())},
+  inputs.push_back({{"role", "problem"}, {"file", p.file}, {"sha256", sha256_hex(problem_document(p).dump())},
                     {"digest_of", "the problem document as parsed (compact JSON)"}});
   auto add = [&](const char* role, const std::string& file) {
     if (file.empty() || file == "inline") return;
@@ -61,7 +62,7 @@ Problem merge_problem(const std::vector<json>& parts, const std::vector<std::str
   const std::string folder = first.at("problem").at("folder");
   Problem p = parse_problem(first.at("problem").at("document"), pfile, folder);
   p.file = (fs::path(folder) / fs::path(pfile).filename()).string();
-  *spec = parse_search(p);
+  *spec = parse_study(first.at("problem").at("document"), p);
   const json now = input_digests(p, *spec);
   const json& then = first.at("inputs");
   for (std::size_t k = 1; k < now.size(); ++k) {  // [0] is the document, compared above

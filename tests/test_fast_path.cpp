@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "paper_fixture.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/search.hpp"
 
 using namespace springopt;
@@ -63,7 +64,7 @@ TEST(FastPath, AreaMatchesTheQuadraturePathWithinItsError) {
 TEST(FastPath, SmallProductGivesTheSameFrontAndOptimalSet) {
   const std::string root = SPRINGOPT_SOURCE_DIR;
   const Problem base = load_problem(root + "/problems/zhang2020-full.json");
-  nlohmann::json doc = base.raw;
+  nlohmann::json doc = problem_document(base);
   doc["search"]["space"]["series"] = {{"n", {10, 25}}, {"material", {4, 6}}, {"R", {0.015}}, {"r", {0.00125, 0.0015}}};
   SearchOutcome out[2];
   for (int k = 0; k < 2; ++k) {

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "paper_fixture.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/figures.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"

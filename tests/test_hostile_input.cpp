@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "springopt/io/problem.hpp"
 #include "springopt/bounds.hpp"
 #include "springopt/digest.hpp"
 #include "springopt/io/json_util.hpp"

@@ -11,6 +11,7 @@
 #include <tuple>
 #include <sys/wait.h>
 
+#include "springopt/io/problem.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/search.hpp"

@@ -114,7 +114,7 @@ TEST(Problem, LoadsZhang2020WithEveryValue) {
   EXPECT_EQ(p.model.workspace.ntheta, 32);
   EXPECT_EQ(p.model.workspace.area_rel_tol, 1e-5);
   EXPECT_EQ(p.model.workspace.max_depth, 14);
-  EXPECT_EQ(p.raw.at("model"), to_json(ModelOptions{}));
+  EXPECT_EQ(problem_document(p).at("model"), to_json(ModelOptions{}));
   // The paper's final design.
   ASSERT_TRUE(p.design.has_value());
   EXPECT_EQ(p.design->n, 10);
@@ -131,8 +131,8 @@ TEST(Problem, LoadsZhang2020WithEveryValue) {
   EXPECT_EQ(s.G, 40.2e9);
   EXPECT_EQ(s.H0, 0.105);
   // Raw sections.
-  EXPECT_EQ(p.raw, read_json_file(kZhang));
-  EXPECT_EQ(p.search.at("method"), "staged");  // the paper's two-stage study (search layer validates it)
+  EXPECT_EQ(problem_document(p), read_json_file(kZhang));
+  EXPECT_EQ(problem_document(p).at("search").at("method"), "staged");  // the paper's two-stage study (search layer validates it)
 }
 
 TEST(Problem, DefaultsWhenOptionalSectionsAreAbsent) {
@@ -157,8 +157,8 @@ TEST(Problem, KeepsRawSectionsForLaterLayers) {
   doc["constraints"] = json::object();
   doc["checks"] = nullptr;
   const Problem p = parse_problem(doc, "mem.json", kProblems);
-  EXPECT_EQ(p.search, doc["search"]);
-  EXPECT_EQ(p.raw, doc);
+  EXPECT_EQ(problem_document(p).at("search"), doc["search"]);
+  EXPECT_EQ(problem_document(p), doc);
 }
 
 TEST(Problem, ExternalWrenchAndInlineMaterials) {

@@ -198,7 +198,7 @@ namespace {
 // that holds the paper's design, with a coarse model.
 json small_run(const std::string& file) {
   Problem p = load_problem(kProblems + "/" + file);
-  json doc = p.raw;
+  json doc = problem_document(p);
   doc["model"]["workspace"] = {{"ny", 8}, {"ntheta", 4}, {"area_rel_tol", 0.01}, {"max_depth", 3}};
   doc["search"] = {{"space", {{"kind", "product"},
                               {"series", {{"n", {5, 10}}, {"material", {1, 4}}, {"R", {0.015, 0.02}}, {"r", {0.001, 0.0015}}}}}},

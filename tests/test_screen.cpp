@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "paper_fixture.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/manufacturing.hpp"
 #include "springopt/results.hpp"
 #include "springopt/screen.hpp"

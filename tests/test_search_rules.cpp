@@ -15,6 +15,7 @@
 
 #include "test_support.hpp"
 
+#include "springopt/io/problem.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/search.hpp"

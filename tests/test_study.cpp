@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <set>
 
+#include "springopt/io/problem.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"

@@ -8,8 +8,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "springopt/design.hpp"
 #include "springopt/joint.hpp"
 #include "springopt/manufacturing.hpp"
@@ -45,20 +43,14 @@ struct Problem {
   /// Manufacturing tolerances (/tolerances, docs/TOLERANCES.md): when set, every
   /// evaluation also gives the intervals of its figures over the tolerance box.
   std::optional<ToleranceSpec> tolerances;
-  /// Sections for later layers (search, objectives, selection), kept as parsed JSON and
-  /// validated by those layers; null when absent.
-  nlohmann::json search;
-  nlohmann::json raw;            ///< the whole document as read
+  /// The whole document as read, as compact JSON text (nlohmann's dump()): what the
+  /// results file embeds (/problem/document) and digests, and what the io layer reads the
+  /// study from (io/load.hpp: parse_search). Empty for a Problem not read from a document.
+  std::string document;
 };
 
-/// Loads and validates a problem file. A catalogue named in it is resolved relative to
-/// the problem file's folder. Throws InputError naming file, JSON path, value and rule.
-Problem load_problem(const std::string& file);
-
-/// Validates a parsed document; `where` names it in messages; `base_dir` resolves
-/// catalogue paths.
-Problem parse_problem(const nlohmann::json& doc, const std::string& where,
-                      const std::string& base_dir);
+// Loading (load_problem, load_study) is in io/load.hpp; the JSON forms (parse_problem,
+// parse_design_object, to_json of Design and ModelOptions) are in io/problem.hpp.
 
 /// Parses "n=10,material=4,R=0.015,r=0.0015[,H0=0.105]" (keys in any order, each once).
 /// Lengths may carry a unit (mm, cm, m, in; a bare number is in metres): the coil as one of
@@ -68,21 +60,18 @@ Problem parse_problem(const nlohmann::json& doc, const std::string& where,
 /// Throws InputError quoting the text and the offending item.
 Design parse_design(const std::string& text, const std::vector<Material>& materials = {});
 
-class JsonObject;
-/// Reads a design object {n, material, R, r, H0?, part?} and checks it against the problem
-/// (known material, n ≥ 1, 0 < r < R, H0 > 0): InputError with the object's file and path.
-Design parse_design_object(const JsonObject& o, const Problem& p);
+/// The first rule design `d` breaks against problem `p`, in this order: n >= 1 (and
+/// finite), R > 0, r > 0, r < R, H0 > 0, the bounds of bounds.hpp (H0 defaulting to the
+/// problem's free height), a known material id. `key` is the design key ("n", "material",
+/// "R", "r", "H0") and `rule` the message's rule; key is null when the design breaks none.
+struct DesignViolation {
+  const char* key = nullptr;
+  std::string rule;
+};
+DesignViolation design_violation(const Problem& p, const Design& d);
 
 /// Checks a design against the problem (known material, n ≥ 1, 0 < r < R, H0 > 0) and
 /// builds the spring. `where` names the design's source in messages.
 Spring make_spring(const Problem& p, const Design& d, const std::string& where = "--design");
-
-/// JSON forms used in outputs (and read back by round-trip tests). A design's vendor data
-/// (stock lists) is written under "vendor" (docs/RESULTS-FORMAT.md).
-nlohmann::json to_json(const Design& d);
-nlohmann::json to_json(const VendorData& v);
-/// Reads to_json(VendorData) back (results files); throws InputError naming `where`.
-VendorData vendor_from_json(const nlohmann::json& j, const std::string& where);
-nlohmann::json to_json(const ModelOptions& m);
 
 }  // namespace springopt

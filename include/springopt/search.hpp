@@ -120,9 +120,7 @@ struct SearchSpec {
   int threads = 0;                  ///< 0 = all cores
 };
 
-/// Validates the problem's "search", "objectives", "constraints", "selection" and
-/// "reference" sections (InputError naming file, JSON path, value and rule).
-SearchSpec parse_search(const Problem& p);
+// Reading the study from a problem file: load_study and parse_search (io/load.hpp).
 
 // ---- Running ---------------------------------------------------------------------------
 

@@ -9,6 +9,7 @@
 #include "progress.hpp"
 #include "springopt/expect.hpp"
 #include "springopt/io/json_util.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/results.hpp"
 #include "springopt/run_record.hpp"
 
@@ -46,10 +47,10 @@ int run_check(int argc, char** argv) {
     const nlohmann::json& pd = doc.at("problem").at("document");
     if (pd.contains("expect")) expect_block = pd.at("expect"), expect_where = file + " (embedded problem)";
   } else {
-    run.problem = load_problem(file);
-    if (!run.problem.raw.contains("search")) throw InputError(file + ": /search: value (missing): check runs the search the problem declares");
-    run.spec = parse_search(run.problem);
-    if (run.problem.raw.contains("expect")) expect_block = run.problem.raw.at("expect");
+    run.problem = problem_of_file(doc, file);
+    if (!doc.contains("search")) throw InputError(file + ": /search: value (missing): check runs the search the problem declares");
+    run.spec = parse_study(doc, run.problem);
+    if (doc.contains("expect")) expect_block = doc.at("expect");
   }
   std::vector<Expectation> ex;
   if (!expect_block.is_null() && !a.flag("no-file-expectations"))

@@ -40,12 +40,17 @@ void emit(const Args& a, const std::string& text) {
   }
 }
 
-Problem problem_arg(const Args& a, const char* cmd) {
+const std::string& problem_file_arg(const Args& a, const char* cmd) {
   if (a.positional.size() != 1)
     throw InputError(std::string("expected exactly one PROBLEM.json argument (see springopt ") +
                      cmd + " --help)");
-  return load_problem(a.positional[0]);
+  return a.positional[0];
 }
+
+Problem problem_arg(const Args& a, const char* cmd) { return load_problem(problem_file_arg(a, cmd)); }
+
+// The problem and, when it has /search, its study (one parse of the file).
+LoadedStudy study_arg(const Args& a, const char* cmd) { return load_study(problem_file_arg(a, cmd)); }
 
 // The problem and the design a per-design command works on: --design, else /design.
 struct Subject {
@@ -71,11 +76,12 @@ Subject subject_arg(const Args& a, const char* cmd) {
 // The problem and one part of its stock list (--part ID).
 Subject part_arg(const Args& a, const char* cmd) {
   if (a.value("design")) throw InputError("--part and --design exclude each other: give one");
-  Subject s{problem_arg(a, cmd), {}, ""};
+  LoadedStudy loaded = study_arg(a, cmd);
+  Subject s{std::move(loaded.problem), {}, ""};
   const std::string id = *a.value("part");
-  if (!s.problem.raw.contains("search"))
+  if (!loaded.study)
     throw InputError(s.problem.file + ": /search: value (missing): --part needs a stock list in /search/space");
-  const SearchSpec spec = parse_search(s.problem);
+  const SearchSpec& spec = *loaded.study;
   if (spec.kind != SpaceKind::stock)
     throw InputError(s.problem.file + ": /search/space/kind: --part " + id + ": the problem's space is not a stock list");
   for (const StockItem& it : spec.stock)
@@ -165,9 +171,10 @@ int run_map(int argc, char** argv) {
 
 int run_optimise(int argc, char** argv) {
   const Args a = checked_out(parse_args(argc, argv, 2, {"out", "threads", "shard"}, {"quiet", "full-detail", "screen"}));
-  const Problem p = problem_arg(a, "optimise");
-  if (!p.raw.contains("search")) throw InputError(p.file + ": /search: value (missing): optimise needs a search section");
-  const SearchSpec spec = parse_search(p);
+  LoadedStudy loaded = study_arg(a, "optimise");
+  const Problem& p = loaded.problem;
+  if (!loaded.study) throw InputError(p.file + ": /search: value (missing): optimise needs a search section");
+  const SearchSpec spec = *loaded.study;
   RunOptions ro;
   ro.threads = a.integer("threads", 1, 1024).value_or(0);
   ro.progress = stderr_progress(a.flag("quiet"));

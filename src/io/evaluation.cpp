@@ -8,7 +8,7 @@
 #include "springopt/figures.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/io/manufacturing.hpp"
-#include "springopt/problem.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/io/tolerance.hpp"
 
 namespace springopt {

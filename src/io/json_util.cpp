@@ -1,4 +1,5 @@
 #include "springopt/io/json_util.hpp"
+#include "springopt/text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,10 @@ nlohmann::json whole_or_number(double x) {
   if (std::isfinite(x) && std::floor(x) == x && std::abs(x) < 9007199254740992.0)
     return static_cast<std::int64_t>(x);
   return x;
+}
+
+std::string json_number_text(double x, bool whole_as_integer) {
+  return (whole_as_integer ? whole_or_number(x) : nlohmann::json(x)).dump();
 }
 
 std::string input_error_message(const std::string& where, const std::string& path,

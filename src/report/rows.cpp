@@ -7,7 +7,7 @@
 
 #include "springopt/input_error.hpp"
 #include "springopt/paths.hpp"
-#include "springopt/problem.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/report.hpp"
 
 namespace springopt::report_detail {
@@ -150,7 +150,7 @@ ReportProblem report_problem(const json& results, const std::optional<std::strin
   if (problem_file) {
     rp.problem = load_problem(*problem_file);  // InputError: the user named this file
     rp.source = *problem_file + " (--problem)";
-    if (!doc.is_null() && rp.problem->raw != doc)
+    if (!doc.is_null() && problem_document(*rp.problem) != doc)
       rp.notes.push_back("The --problem document " + *problem_file +
                          " differs from the one recorded in the results; the design figures use --problem.");
     return rp;

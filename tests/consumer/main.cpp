@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <springopt/io/load.hpp>
 #include <springopt/evaluate.hpp>
 #include <springopt/figures.hpp>
 #include <springopt/report.hpp>

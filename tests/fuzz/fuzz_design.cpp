@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "springopt/io/load.hpp"
 #include "springopt/problem.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

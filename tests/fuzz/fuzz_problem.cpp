@@ -1,13 +1,12 @@
 // libFuzzer harness: the problem loader (strict JSON text, then parse_problem and
-// parse_search, as `springopt optimise` reads a problem). Any exception other than
+// parse_study, as `springopt optimise` reads a problem). Any exception other than
 // InputError, any crash, leak or sanitizer report is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
 #include "springopt/io/json_util.hpp"
-#include "springopt/problem.hpp"
-#include "springopt/search.hpp"
+#include "springopt/io/problem.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -16,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     springopt::Problem p = springopt::parse_problem(doc, "fuzz.json", SPRINGOPT_SOURCE_DIR "/problems");
     p.file = SPRINGOPT_SOURCE_DIR "/problems/fuzz.json";  // catalogues resolve beside the shipped problems
     if (p.design) springopt::make_spring(p, *p.design, "fuzz.json: /design");
-    if (!p.search.is_null()) springopt::parse_search(p);
+    if (doc.contains("search")) springopt::parse_study(doc, p);
   } catch (const springopt::InputError&) {
   }
   return 0;

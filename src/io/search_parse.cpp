@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <set>
 
-#include "internal.hpp"
+#include "../search/internal.hpp"
 #include "springopt/bounds.hpp"
 #include "springopt/front_selection.hpp"
+#include "springopt/io/catalogue.hpp"
 #include "springopt/io/json_util.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/nsga2_search.hpp"
 #include "springopt/reasons.hpp"
 #include "springopt/paths.hpp"
@@ -82,10 +84,10 @@ Stage parse_stage(const JsonObject& o) {
 
 }  // namespace
 
-SearchSpec parse_search(const Problem& p) {
+SearchSpec parse_study(const nlohmann::json& doc, const Problem& p) {
   const std::string where = p.file;
   const std::string base = base_dir_of(p);
-  const JsonObject root(p.raw, where, "");
+  const JsonObject root(doc, where, "");
   SearchSpec s;
   const JsonObject so = root.object("search");
   so.allow_only({"space", "method", "stages", "nlopt", "nsga2", "threads"});
