@@ -49,6 +49,7 @@ add_library(springopt_lib
   src/bounds.cpp
   src/digest.cpp
   src/evaluate.cpp
+  src/design_maps.cpp
   src/workspace_stats.cpp
   src/figures.cpp
   src/catalogue.cpp

@@ -15,39 +15,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "springopt/parallel.hpp"
-#include "springopt/problem.hpp"
+#include "springopt/design_maps.hpp"
 
 namespace springopt {
 
-/// Settings of a report. The defaults give the paper's resolution.
+/// Settings of a report.
 struct ReportOptions {
-  int map_ny = 120;               ///< y cells of the workspace maps (nodes: ny + 1)
-  int map_ntheta = 148;           ///< θ cells of the workspace maps (nodes: ntheta + 1)
-  double tension_theta = -0.628;  ///< θ of the cable-tension plot [rad] (paper: −36°)
-  int tension_samples = 601;      ///< y samples of the cable-tension plot
-  /// Progress of each workspace map (task "workspace map of design #K (role)", one item a
-  /// θ-chunk; parallel.hpp). Empty: none. The library never prints; the CLI draws it.
-  ProgressFn progress;
-  int threads = 0;                ///< threads for the maps; 0 = all cores
   std::string gnuplot = "gnuplot";  ///< the program run for every figure
   std::string results_file;       ///< shown in the HTML ("" if unknown)
 };
-
-/// The problem the design figures are re-evaluated in, or why there is none. Built by
-/// report_problem(); a default-constructed one has no problem and says so.
-struct ReportProblem {
-  std::optional<Problem> problem;
-  std::string source = "report_problem() was not called";  ///< where it came from
-  std::vector<std::string> notes;  ///< why it is missing, or how it differs from the record
-};
-
-/// The problem of a results document: from `problem_file` when given (load errors are
-/// InputErrors: the user asked for that file), else parsed from /problem/document with
-/// catalogue paths resolved against the folder of /problem/file (relative to the current
-/// directory). A recorded problem that cannot be parsed (e.g. its catalogue is not found)
-/// gives no problem and a note that says why and suggests --problem.
-ReportProblem report_problem(const nlohmann::json& results, const std::optional<std::string>& problem_file);
 
 /// The design parameters (n, material, R, r, H0; in that order) that take more than one
 /// value among the designs `ids` of the results' "designs" array. H0 is the spring's
@@ -94,7 +70,7 @@ struct ReportFigure {
 struct ReportOutcome {
   std::vector<ReportFigure> figures;
   std::vector<std::string> notes;  ///< figures omitted and why, warnings
-  double map_s = 0.0;              ///< wall time of the workspace maps [s]
+  double map_s = 0.0;              ///< wall time of the workspace maps (DesignMaps::map_s) [s]
   double wall_s = 0.0;
 };
 
@@ -102,16 +78,18 @@ struct ReportOutcome {
 std::string find_program(const std::string& program);
 
 /// Writes the report of `results` (as load_results returns it) into the existing folder
-/// `dir`, running gnuplot for each figure and checking that it wrote both files.
+/// `dir`, running gnuplot for each figure and checking that it wrote both files. The
+/// design figures are drawn from `designs` (computed by the caller with design_maps: the
+/// report runs no model); its problem_notes open the page's notes.
 /// Throws std::runtime_error when gnuplot fails (with its messages).
-ReportOutcome write_report(const nlohmann::json& results, const ReportProblem& problem,
+ReportOutcome write_report(const nlohmann::json& results, const DesignFigureData& designs,
                            const ReportOptions& o, const std::string& dir);
 
 /// write_report() into DIR.tmp-PID, then renamed to `dir`: an existing `dir` is replaced
 /// only on success, and only if it is empty or an earlier report (it holds the marker
 /// file .springopt-report); otherwise InputError before any work. On failure the
 /// temporary folder is removed and `dir` is left as it was.
-ReportOutcome write_report_folder(const nlohmann::json& results, const ReportProblem& problem,
+ReportOutcome write_report_folder(const nlohmann::json& results, const DesignFigureData& designs,
                                   const ReportOptions& o, const std::string& dir);
 
 }  // namespace springopt

@@ -1,90 +1,31 @@
-// The report's design figures (figures.hpp): the selected (or reference) design
-// re-evaluated in the problem over a grid of the workspace.
+// The report's design figures (figures.hpp): the workspace map and the tension curve of
+// the selected (or reference) design, as design_maps (design_maps.hpp) computed them.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <sstream>
 
 #include "figures.hpp"
 #include "style.hpp"
-#include "springopt/evaluate.hpp"
-#include "springopt/joint.hpp"
-#include "springopt/parallel.hpp"
-#include "springopt/results.hpp"
-#include "springopt/workspace.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt::report_detail {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// workspace_map over the problem's domain in θ-chunks (for threads and progress: task
-/// "workspace map of <what>", one item a chunk).
-std::vector<MapRow> chunked_map(const Problem& p, const Spring& s, int ny, int nt, int threads, const ProgressFn& progress,
-                                const std::string& what) {
-  const Limits& lim = p.limits;
-  auto theta_at = [&](int i) { return lim.theta_min + (lim.theta_max - lim.theta_min) * i / nt; };
-  const int per = std::max(1, std::min(8, nt / 16));
-  std::vector<std::pair<int, int>> chunks;
-  for (int c0 = 0; c0 < nt; c0 += per) chunks.emplace_back(c0, std::min(nt, c0 + per));
-  const std::size_t col = static_cast<std::size_t>(ny + 1);
-  std::vector<MapRow> out(col * static_cast<std::size_t>(nt + 1));
-  std::function<void(std::size_t, std::size_t)> tick;
-  const std::string task = "workspace map of " + what;
-  if (progress) tick = [&](std::size_t done, std::size_t total) { progress(task, done, total); };
-  parallel_for(chunks.size(), threads, [&](std::size_t k) {
-    const auto [c0, c1] = chunks[k];
-    Limits lc = lim;
-    lc.theta_min = theta_at(c0);
-    lc.theta_max = theta_at(c1);
-    const std::vector<MapRow> part = workspace_map(p.joint, s, lc, p.model.spring, ny, c1 - c0);
-    const int keep = c1 == nt ? c1 - c0 + 1 : c1 - c0;
-    std::copy(part.begin(), part.begin() + static_cast<std::ptrdiff_t>(col * keep), out.begin() + static_cast<std::ptrdiff_t>(col * c0));
-  }, tick);
-  return out;
-}
-
 }  // namespace
 
-
-std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, const DesignContext& dc,
-                                const ReportOptions& o, std::vector<std::string>* notes, double* map_s,
-                                std::vector<std::pair<std::string, std::string>>* facts) {
+std::vector<Fig> design_figures(const json& results, const DesignMaps& dm, const DesignContext& dc,
+                                std::vector<std::string>* notes) {
   std::vector<Fig> figs;
-  const Problem& p = *rp.problem;
+  for (const std::string& n : dm.notes) notes->push_back(n);
+  if (!dm.drawn) return figs;
   const Row& row = *dc.row;
-  const Evaluation recorded = evaluation_from_json(results.at("designs").at(row.id));
+  const Spring& s = dm.spring;
   const std::string who = "design #" + std::to_string(row.id) + " (" + dc.label + ")";
-  Spring s;
-  try {
-    s = make_spring(p, recorded.design, rp.source + ": design #" + std::to_string(row.id));
-  } catch (const InputError& e) {
-    notes->push_back("Figures of " + who + ": omitted, the design does not fit the problem: " + e.what());
-    return figs;
-  }
-  if (s.E != recorded.spring.E || s.G != recorded.spring.G || s.H0 != recorded.spring.H0)
-    notes->push_back("For " + who + ", the problem's material data differ from the results (E/G = " + fmt(s.E / 1e9) + "/" +
-                     fmt(s.G / 1e9) + " GPa now, " + fmt(recorded.spring.E / 1e9) + "/" + fmt(recorded.spring.G / 1e9) +
-                     " GPa recorded); the figures use the problem's.");
-  // A cheap consistency check: re-evaluate A_w with the problem's options.
-  const Evaluation again = evaluate_design(p, recorded.design, rp.source);
-  const double tol = 4.0 * (std::max(0.0, recorded.workspace.A_w_error) + std::max(0.0, again.workspace.A_w_error)) +
-                     1e-12 * std::abs(recorded.workspace.A_w);
-  const bool agrees = std::abs(again.workspace.A_w - recorded.workspace.A_w) <= tol;
-  facts->push_back({dc.label + ": A_w re-evaluated from the problem",
-                    fmt(again.workspace.A_w, 8) + " m·rad (recorded " + fmt(recorded.workspace.A_w, 8) + "): " +
-                        (agrees ? "agrees" : "DIFFERS: the problem is not the one the results were computed with")});
-  if (!agrees)
-    notes->push_back("For " + who + ", A_w re-evaluated from the problem (" + fmt(again.workspace.A_w, 8) +
-                     ") differs from the recorded value (" + fmt(recorded.workspace.A_w, 8) + ").");
-
-  const Limits& lim = p.limits;
-  const int ny = o.map_ny, nt = o.map_ntheta;
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<MapRow> map = chunked_map(p, s, ny, nt, o.threads, o.progress, who);
-  *map_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Limits& lim = dm.limits;
+  const int ny = dm.ny, nt = dm.ntheta;
+  const std::vector<MapNode>& map = dm.map;
 
   const std::string design_line = dc.label + " #" + std::to_string(row.id) + ": " + design_text(row) + ", " +
                                   material_text(row) + ", H0=" + fmt(s.H0) + " m";
@@ -104,13 +45,12 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
   for (const ReasonStyle& rs : kReasons) d << " " << static_cast<int>(rs.reason) << "=" << to_string(rs.reason);
   d << "\n";
   for (std::size_t i = 0; i < map.size(); ++i) {
-    const MapRow& m = map[i];
+    const MapNode& m = map[i];
     if (i && i % static_cast<std::size_t>(ny + 1) == 0) d << "\n";
     const ReasonStyle& rs = style_of(m.reason);
     ++counts[m.reason];
-    const bool feas = m.reason == Reason::feasible;
-    const double f = m.mech.spring.f;
-    const double fj = feas && m.mech.has_joint_stiffness ? m.mech.joint.f : kNaN;
+    const double f = m.f;
+    const double fj = m.fJ;
     if (std::isfinite(f)) {
       fmin = std::isnan(fmin) ? f : std::min(fmin, f);
       if (f > 0) fpos = std::isnan(fpos) ? f : std::min(fpos, f);
@@ -121,9 +61,9 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
       jmin = std::isnan(jmin) ? fj : std::min(jmin, fj);
       jmax = std::isnan(jmax) ? fj : std::max(jmax, fj);
     }
-    d << dat(m.pose.theta) << ' ' << dat(m.pose.y) << ' ' << dat(m.pose.y - s.H0) << ' ' << static_cast<int>(m.reason) << ' '
-      << rs.r << ' ' << rs.g << ' ' << rs.b << ' ' << dat(f) << ' ' << dat(fj) << ' ' << dat(m.mech.T.x()) << ' '
-      << dat(m.mech.T.y()) << '\n';
+    d << dat(m.theta) << ' ' << dat(m.y) << ' ' << dat(m.y - s.H0) << ' ' << static_cast<int>(m.reason) << ' '
+      << rs.r << ' ' << rs.g << ' ' << rs.b << ' ' << dat(f) << ' ' << dat(fj) << ' ' << dat(m.T1) << ' '
+      << dat(m.T2) << '\n';
   }
   const std::string mapdata = d.str();
   const std::size_t nodes = map.size();
@@ -146,7 +86,7 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
 
   // 1. The workspace coloured by reason (paper Figure 9).
   {
-    Fig f = map_figure("workspace", "Workspace of" + who + " in the (θ, y) plane, by the reason of each pose",
+    Fig f = map_figure("workspace", "Workspace of " + who + " in the (θ, y) plane, by the reason of each pose",
                        "Workspace in the (θ, y) plane: feasibility of each pose");
     f.files = {{mapfile, mapdata}};
     std::ostringstream b;
@@ -154,8 +94,8 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
       << "set yrange [" << dat(lim.y_min - dyy / 2) << ":" << dat(lim.y_max + dyy / 2) << "]\n"
       << "set key outside right top Left reverse spacing 1.3 title 'reason (first violated rule)'\n"
       << "set format y '%.3f'\n";
-    if (o.tension_theta >= lim.theta_min && o.tension_theta <= lim.theta_max)
-      b << "set arrow 1 from " << dat(o.tension_theta) << ", graph 0 to " << dat(o.tension_theta)
+    if (!dm.tension_theta_moved)
+      b << "set arrow 1 from " << dat(dm.tension_theta) << ", graph 0 to " << dat(dm.tension_theta)
         << ", graph 1 nohead dt 2 lw 2 lc rgb 'black' front\n";
     b << "plot '" << mapfile << "' using 1:2:5:6:7 with rgbimage notitle";
     for (const ReasonStyle& rs : kReasons) {
@@ -164,8 +104,8 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
       b << ", \\\n  keyentry with boxes fs solid 1.0 fc rgb '" << rs.colour << "' title "
         << gq(std::string(rs.text) + ": " + std::to_string(c) + " (" + fmt(100.0 * c / nodes, 3) + " %)") << " noenhanced";
     }
-    if (o.tension_theta >= lim.theta_min && o.tension_theta <= lim.theta_max)
-      b << ", \\\n  keyentry with lines dt 2 lw 2 lc rgb 'black' title " << gq("θ = " + fmt(o.tension_theta) + " rad (tension plot)")
+    if (!dm.tension_theta_moved)
+      b << ", \\\n  keyentry with lines dt 2 lw 2 lc rgb 'black' title " << gq("θ = " + fmt(dm.tension_theta) + " rad (tension plot)")
         << " noenhanced";
     b << "\n";
     f.body = b.str();
@@ -179,12 +119,8 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
 
   // 2. Cable tensions over y at one θ (paper Figure 6b/d).
   {
-    double th = o.tension_theta;
-    if (!(th >= lim.theta_min && th <= lim.theta_max)) {
-      notes->push_back("Tension plot: θ = " + fmt(th) + " rad is outside the domain; using " + fmt(0.5 * (lim.theta_min + lim.theta_max)) + " rad.");
-      th = 0.5 * (lim.theta_min + lim.theta_max);
-    }
-    const int N = std::max(11, o.tension_samples);
+    const double th = dm.tension_theta;
+    const int N = static_cast<int>(dm.tensions.size());
     std::ostringstream td;
     td << "# cable tensions of " << who << " at theta = " << dat(th) << " rad\n"
        << "# index 0 columns: y[m] T1[N] T2[N] feasible reason_code\n";
@@ -192,13 +128,11 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
     bool clipped = false;
     std::vector<std::pair<double, double>> feasible;
     const double step = (lim.y_max - lim.y_min) / (N - 1);
-    for (int i = 0; i < N; ++i) {
-      const double y = lim.y_min + (lim.y_max - lim.y_min) * i / (N - 1);
-      const PoseMechanics pm = evaluate_pose(p.joint, s, p.model.spring, Pose{y, th}, false);
-      const Reason rsn = classify(lim, pm);
-      const bool feas = rsn == Reason::feasible;
-      td << dat(y) << ' ' << dat(pm.T.x()) << ' ' << dat(pm.T.y()) << ' ' << (feas ? 1 : 0) << ' ' << static_cast<int>(rsn) << '\n';
-      for (double t : {pm.T.x(), pm.T.y()})
+    for (const TensionSample& ts : dm.tensions) {
+      const double y = ts.y;
+      const bool feas = ts.reason == Reason::feasible;
+      td << dat(y) << ' ' << dat(ts.T1) << ' ' << dat(ts.T2) << ' ' << (feas ? 1 : 0) << ' ' << static_cast<int>(ts.reason) << '\n';
+      for (double t : {ts.T1, ts.T2})
         if (std::isfinite(t)) {
           lo = std::min(lo, t);
           hi = std::max(hi, t);
@@ -219,7 +153,7 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
     const std::string tf = dc.role + "-tensions.dat";
     f.meta.data_files = {tf};
     f.files = {{tf, td.str()}};
-    f.meta.title = "Cable tensions of" + who + " over y at θ = " + fmt(th) + " rad";
+    f.meta.title = "Cable tensions of " + who + " over y at θ = " + fmt(th) + " rad";
     f.title = "Cable tensions T_1, T_2 over y at θ = " + fmt(th) + " rad (" + fmt(th * 180 / kPi, 3) + "°)";
     f.subtitles = {design_line, model_line(results) + "; " + std::to_string(N) + " samples in y"};
     std::ostringstream b;
@@ -248,7 +182,7 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
   // 3. Spring index f over (θ, Δy) (paper Figure 5).
   {
     const bool logf = std::isfinite(fpos) && fmax / fpos > 20.0;
-    Fig f = map_figure("spring-index", "Spring stiffness index f of" + who + " over (θ, Δy)",
+    Fig f = map_figure("spring-index", "Spring stiffness index f of " + who + " over (θ, Δy)",
                        "Spring stiffness index f over (θ, Δy = y − H_0)");
     std::ostringstream b;
     b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'Δy = y − H_0, compression [m]'\n" << degrees << range
@@ -269,7 +203,7 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
 
   // 4. Joint stiffness index f_J over the workspace.
   {
-    Fig f = map_figure("joint-index", "Joint stiffness index f_J of" + who + " over the workspace",
+    Fig f = map_figure("joint-index", "Joint stiffness index f_J of " + who + " over the workspace",
                        "Joint stiffness index f_J over the feasible workspace");
     const bool logcb = std::isfinite(jmin) && jmin > 0 && jmax / jmin > 20.0;
     std::ostringstream b;

@@ -45,11 +45,10 @@ struct DesignContext {
 };
 
 /// The workspace by reason, the cable tensions at one θ, the spring index f and the joint
-/// index f_J of one design, re-evaluated in the problem (design_figures.cpp). Adds the
-/// time of the workspace map to `map_s` and the A_w consistency check to `facts`.
-std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, const DesignContext& dc,
-                                const ReportOptions& o, std::vector<std::string>* notes, double* map_s,
-                                std::vector<std::pair<std::string, std::string>>* facts);
+/// index f_J of one design, drawn from its maps (design_maps.hpp; design_figures.cpp).
+/// Adds the maps' notes to `notes`; none of the figures when the design was not drawn.
+std::vector<Fig> design_figures(const json& results, const DesignMaps& maps, const DesignContext& dc,
+                                std::vector<std::string>* notes);
 
 /// The manufacturability checks of the designs that carry them (checks_figure.cpp).
 std::vector<Fig> checks_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,

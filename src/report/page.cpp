@@ -84,7 +84,7 @@ const char* kCss =
 
 }  // namespace
 
-ReportOutcome write_report(const json& results, const ReportProblem& rp, const ReportOptions& o, const std::string& dir_name) {
+ReportOutcome write_report(const json& results, const DesignFigureData& dd, const ReportOptions& o, const std::string& dir_name) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(dir_name);
   ReportOutcome out;
@@ -97,20 +97,30 @@ ReportOutcome write_report(const json& results, const ReportProblem& rp, const R
     for (Row& r : rows) r.searched = members.count(r.id) > 0;
   }
   const Marks mk = marks_of(results);
-  for (const std::string& n : rp.notes) out.notes.push_back(n);
+  for (const std::string& n : dd.problem_notes) out.notes.push_back(n);
 
   std::vector<Fig> figs;
   for (auto& f : pareto_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
   for (auto& f : stage_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
-  std::vector<std::pair<std::string, std::string>> facts;
-  if (rp.problem) {
-    std::vector<DesignContext> designs;
-    if (mk.selected && *mk.selected < rows.size()) designs.push_back({"selected", "selected design", &rows[*mk.selected]});
+  if (dd.problem_source) {
+    struct Drawn {
+      DesignContext dc;
+      const std::optional<DesignMaps>* maps;
+    };
+    std::vector<Drawn> designs;
+    if (mk.selected && *mk.selected < rows.size()) designs.push_back({{"selected", "selected design", &rows[*mk.selected]}, &dd.selected});
     else out.notes.push_back("Design figures: the results have no selected design.");
     if (mk.reference && *mk.reference < rows.size() && !(mk.selected && *mk.selected == *mk.reference))
-      designs.push_back({"reference", mk.reference_label, &rows[*mk.reference]});
-    for (const DesignContext& dc : designs)
-      for (auto& f : design_figures(results, rp, dc, o, &out.notes, &out.map_s, &facts)) figs.push_back(std::move(f));
+      designs.push_back({{"reference", mk.reference_label, &rows[*mk.reference]}, &dd.reference});
+    for (const Drawn& d : designs) {
+      if (!*d.maps) {
+        out.notes.push_back("Figures of design #" + std::to_string(d.dc.row->id) + " (" + d.dc.label +
+                            "): omitted, its maps were not computed (design_maps).");
+        continue;
+      }
+      out.map_s += (*d.maps)->map_s;
+      for (auto& f : design_figures(results, **d.maps, d.dc, &out.notes)) figs.push_back(std::move(f));
+    }
   } else {
     out.notes.push_back("Design figures (workspace, tensions, spring index, joint index): omitted, no problem to re-evaluate "
                         "the selected design in (see above).");
@@ -152,8 +162,7 @@ ReportOutcome write_report(const json& results, const ReportProblem& rp, const R
                                                    results.at("search").value("source", std::string("?")) + ")"
                                              : "?"},
       {"designs evaluated", std::to_string(rows.size())},
-      {"design figures computed in", rp.problem ? rp.source : "— (no problem)"}};
-  for (const auto& [k, v] : facts) info.push_back({k, v});
+      {"design figures computed in", dd.problem_source ? *dd.problem_source : "— (no problem)"}};
   h << table({"", ""}, info);
   if (!out.notes.empty()) {
     h << "<h2 id=\"notes\">Notes</h2>\n";
@@ -281,8 +290,8 @@ ReportOutcome write_report(const json& results, const ReportProblem& rp, const R
   }
 
   h << "<h2 id=\"design\">The selected design in the joint</h2>\n";
-  if (rp.problem) {
-    h << "<p>Recomputed from the problem (" << html(rp.source) << ") on a " << o.map_ntheta + 1 << " × " << o.map_ny + 1
+  if (dd.problem_source) {
+    h << "<p>Recomputed from the problem (" << html(*dd.problem_source) << ") on a " << dd.ntheta + 1 << " × " << dd.ny + 1
       << " grid of (θ, y) nodes.</p>\n";
   } else {
     h << "<p class=\"note\">Not available: no problem to re-evaluate the design in (see Notes). Pass <code>--problem PROBLEM.json</code>.</p>\n";

@@ -1,14 +1,9 @@
-// The report's reading of a results file (rows.hpp) and the problem it re-evaluates the
-// design figures in (report_problem, report.hpp).
+// The report's reading of a results file (rows.hpp).
 #include "rows.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "springopt/input_error.hpp"
-#include "springopt/paths.hpp"
-#include "springopt/problem.hpp"
-#include "springopt/report.hpp"
 
 namespace springopt::report_detail {
 
@@ -137,45 +132,3 @@ double row_figure(const Row& r, const std::string& name) {
 }
 
 }  // namespace springopt::report_detail
-
-namespace springopt {
-
-using namespace report_detail;
-
-ReportProblem report_problem(const json& results, const std::optional<std::string>& problem_file) {
-  ReportProblem rp;
-  rp.source.clear();
-  const json& pr = results.at("problem");
-  const json doc = pr.is_object() && pr.contains("document") ? pr.at("document") : json();
-  if (problem_file) {
-    rp.problem = load_problem(*problem_file);  // InputError: the user named this file
-    rp.source = *problem_file + " (--problem)";
-    if (!doc.is_null() && rp.problem->raw != doc)
-      rp.notes.push_back("The --problem document " + *problem_file +
-                         " differs from the one recorded in the results; the design figures use --problem.");
-    return rp;
-  }
-  const std::string file = pr.is_object() && pr.contains("file") && pr.at("file").is_string() ? pr.at("file").get<std::string>() : "";
-  if (doc.is_null()) {
-    rp.notes.push_back("The results hold no problem document (/problem/document): the figures of the selected design are "
-                       "omitted. Pass --problem PROBLEM.json.");
-    return rp;
-  }
-  const std::string base = folder_of(file);
-  const std::string where = (file.empty() ? std::string("<results>") : file) + " (the problem recorded in the results)";
-  try {
-    Problem p = parse_problem(doc, where, base);
-    p.file = file.empty() ? where : file;
-    rp.problem = std::move(p);
-    rp.source = where;
-  } catch (const InputError& e) {
-    rp.notes.push_back(std::string("Cannot re-create the problem recorded in the results (catalogue paths are resolved against "
-                                   "the folder of /problem/file, \"") + base +
-                       "\", from the current directory): " + e.what() +
-                       ". The figures of the selected design are omitted; run the report from the folder the "
-                       "optimisation ran in, or pass --problem PROBLEM.json.");
-  }
-  return rp;
-}
-
-}  // namespace springopt

@@ -1,4 +1,4 @@
-# springopt report: Joint stiffness index f_J ofdesign #43 (selected design) over the workspace
+# springopt report: Joint stiffness index f_J of design #43 (selected design) over the workspace
 # Re-plot from this folder: gnuplot selected-joint-index.gp  (writes selected-joint-index.png and selected-joint-index.svg)
 set encoding utf8
 set terminal pngcairo size 1100,700 enhanced font "DejaVu Sans,12" background rgb 'white'

@@ -1,4 +1,4 @@
-# springopt report: Spring stiffness index f ofdesign #43 (selected design) over (θ, Δy)
+# springopt report: Spring stiffness index f of design #43 (selected design) over (θ, Δy)
 # Re-plot from this folder: gnuplot selected-spring-index.gp  (writes selected-spring-index.png and selected-spring-index.svg)
 set encoding utf8
 set terminal pngcairo size 1100,700 enhanced font "DejaVu Sans,12" background rgb 'white'

@@ -1,4 +1,4 @@
-# springopt report: Cable tensions ofdesign #43 (selected design) over y at θ = -0.628 rad
+# springopt report: Cable tensions of design #43 (selected design) over y at θ = -0.628 rad
 # Re-plot from this folder: gnuplot selected-tensions.gp  (writes selected-tensions.png and selected-tensions.svg)
 set encoding utf8
 set terminal pngcairo size 1100,700 enhanced font "DejaVu Sans,12" background rgb 'white'

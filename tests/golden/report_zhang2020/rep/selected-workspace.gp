@@ -1,4 +1,4 @@
-# springopt report: Workspace ofdesign #43 (selected design) in the (θ, y) plane, by the reason of each pose
+# springopt report: Workspace of design #43 (selected design) in the (θ, y) plane, by the reason of each pose
 # Re-plot from this folder: gnuplot selected-workspace.gp  (writes selected-workspace.png and selected-workspace.svg)
 set encoding utf8
 set terminal pngcairo size 1100,700 enhanced font "DejaVu Sans,12" background rgb 'white'
