@@ -28,7 +28,7 @@ std::string design_text(const Design& d, int digits) {
   std::ostringstream s;
   s.precision(digits);
   // n as the results file writes it: an integer when whole, else the shortest round trip.
-  s << "n=" << (d.n == std::floor(d.n) && std::abs(d.n) < 1e15 ? std::to_string(static_cast<long long>(d.n)) : json_number_text(d.n))
+  s << "n=" << json_number_text(d.n, true)
     << ",material=" << d.material << ",R=" << d.R << ",r=" << d.r;
   if (d.H0) s << ",H0=" << *d.H0;
   if (!d.part.empty()) s << " (part " << d.part << ")";

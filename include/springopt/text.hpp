@@ -12,6 +12,12 @@ namespace springopt {
 /// 0.015, 1.5e-05, 2.5e+09, nan, inf.
 std::string g6(double x);
 
+/// x as the JSON files spell it (nlohmann's dump(): the shortest text that reads back to x,
+/// "10.0" for a whole double, "null" for NaN or ±inf); with `whole_as_integer`, a whole x of
+/// magnitude below 2⁵³ as an integer ("10"), as whole_or_number writes coil counts. For
+/// messages that quote a value as its file does. Defined in src/io/json_util.cpp.
+std::string json_number_text(double x, bool whole_as_integer = false);
+
 /// The names of a table's rows, in the table's order: name(row) for each row.
 template <class Rows, class Name>
 std::vector<std::string> names_of(const Rows& rows, Name name) {
@@ -19,15 +25,5 @@ std::vector<std::string> names_of(const Rows& rows, Name name) {
   for (const auto& row : rows) out.emplace_back(name(row));
   return out;
 }
-
-}  // namespace springopt
-
-namespace springopt {
-
-/// x as the results file's JSON writer prints it: the shortest digits that read back as x,
-/// in fixed notation when the decimal exponent n (x = 0.d₁d₂… × 10ⁿ) lies in (−4, 15]
-/// ("1753812345.678", "0.001234", "15.0"), else "1.5e-05", "2.5e+20"; "null" when x is
-/// not finite.
-std::string json_number_text(double x);
 
 }  // namespace springopt

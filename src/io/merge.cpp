@@ -4,6 +4,8 @@
 
 #include "springopt/io/json_util.hpp"
 #include "springopt/enum_names.hpp"
+#include "springopt/io/load.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/io/results.hpp"
 
 namespace springopt {

@@ -5,6 +5,8 @@
 
 #include "springopt/io/compact_rows.hpp"
 #include "springopt/io/json_util.hpp"
+#include "springopt/io/load.hpp"
+#include "springopt/io/problem.hpp"
 #include "springopt/io/results.hpp"
 #include "springopt/io/selection.hpp"
 #include "springopt/io/values.hpp"

@@ -1,14 +1,9 @@
-// The report's reading of a results file (rows.hpp) and the problem it re-evaluates the
-// design figures in (report_problem, report.hpp).
+// The report's reading of a results file (rows.hpp).
 #include "rows.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "springopt/input_error.hpp"
-#include "springopt/paths.hpp"
-#include "springopt/problem.hpp"
-#include "springopt/report.hpp"
 
 namespace springopt::report_detail {
 
@@ -137,9 +132,3 @@ double row_figure(const Row& r, const std::string& name) {
 }
 
 }  // namespace springopt::report_detail
-
-namespace springopt {
-
-using namespace report_detail;
-
-}  // namespace springopt
