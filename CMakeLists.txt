@@ -95,6 +95,8 @@ add_library(springopt_lib
   src/io/tolerance.cpp
   src/io/manufacturing.cpp
   src/io/problem.cpp
+  src/io/catalogue.cpp
+  src/io/vendor.cpp
   src/io/search_parse.cpp
 )
 add_library(springopt::springopt ALIAS springopt_lib)

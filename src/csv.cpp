@@ -1,15 +1,11 @@
 #include "springopt/csv.hpp"
 
-#include <nlohmann/json.hpp>
+#include "springopt/text.hpp"
 
 namespace springopt {
 namespace {
 
-std::string shown(const std::string& s) {
-  std::string v = nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  if (v.size() > 80) v = v.substr(0, 77) + "...";
-  return v;
-}
+std::string shown(const std::string& s) { return json_quoted_text(s); }
 
 std::string joined(const std::string& where, const std::vector<CsvIssue>& issues, std::size_t total) {
   std::string out;

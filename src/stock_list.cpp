@@ -3,20 +3,17 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <iterator>
 #include <stdexcept>
 #include <unordered_map>
 
-#include <nlohmann/json.hpp>
 
 #include "springopt/catalogue.hpp"
 #include "springopt/bounds.hpp"
-#include "springopt/io/json_util.hpp"
+#include "springopt/text.hpp"
 #include "springopt/units.hpp"
-#include "springopt/paths.hpp"
 #include "stock_columns.hpp"
 
 namespace springopt {
@@ -28,7 +25,7 @@ using stock::Quantity;
 const char* const kRequired =
     "required columns: part_id, material_id, d_mm or d_m, D_mm or D_m (or OD_mm or OD_m), n, L0_mm or L0_m";
 
-std::string si(double x) { return nlohmann::json(x).dump(); }
+std::string si(double x) { return json_number_text(x); }
 
 /// How far the mean diameters implied by D, OD − d and ID + d may differ when a list gives
 /// more than one [m]: two roundings to 0.1 mm of 0.05 mm each.
@@ -431,7 +428,7 @@ class Reader {
       if (const auto nt = number(r, f, false)) {
         if (d.n > 0 && !(*nt >= d.n))
           add(r.line, cols_[f].header, r.fields[f],
-              "must be >= n = " + whole_or_number(d.n).dump() + " (the total coils include the active ones)");
+              "must be >= n = " + json_number_text(d.n, true) + " (the total coils include the active ones)");
         else if (!(*nt > 0.0)) add(r.line, cols_[f].header, r.fields[f], "must be > 0");
         else out->n_total = vendor->n_total = *nt;
       }
@@ -500,66 +497,7 @@ void check_options(const StockListOptions& o) {
                                   "\", which is not a stock-list column name (see stock_column_names())");
 }
 
-/// The column map object at `key` of `o`: header → column name.
-std::vector<std::pair<std::string, std::string>> column_map(const JsonObject& o, const char* key) {
-  const nlohmann::json& m = o.at(key);
-  if (!m.is_object()) o.fail(key, "must be an object {\"vendor header\": \"column name\", ...}");
-  std::vector<std::pair<std::string, std::string>> out;
-  for (auto it = m.begin(); it != m.end(); ++it) {
-    const std::string at = o.path_of(key) + "/" + it.key();
-    if (!it.value().is_string() || !stock::native_column(it.value().get<std::string>())) {
-      std::string names;
-      for (const std::string& n : stock_column_names()) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(input_error_message(o.where(), at, it.value(), "must be a stock-list column name (" + names + ")"));
-    }
-    out.emplace_back(it.key(), it.value().get<std::string>());
-  }
-  return out;
-}
-
-void reading_options(const JsonObject& o, StockListOptions* so) {
-  if (o.has("delimiter")) {
-    const std::string d = o.choice("delimiter", {",", ";", "tab", "detect"}, "detect");
-    so->delimiter = d == "tab" ? '\t' : d == "detect" ? 0 : d[0];
-  }
-  if (o.has("decimal")) {
-    const std::string d = o.choice("decimal", {"point", "comma", "detect"}, "detect");
-    so->decimal = d == "point" ? StockListOptions::Decimal::point
-                  : d == "comma" ? StockListOptions::Decimal::comma : StockListOptions::Decimal::detect;
-  }
-}
-
 }  // namespace
-
-StockListOptions parse_stock_options(const JsonObject& sp, const std::string& base_dir) {
-  StockListOptions so;
-  if (sp.has("columns")) {
-    if (sp.at("columns").is_string()) {
-      const std::string file = resolve_path(base_dir, sp.string("columns"));
-      if (!std::filesystem::is_regular_file(file)) sp.fail("columns", "cannot open column-map file " + file);
-      const nlohmann::json doc = read_json_file(file);
-      const JsonObject m(doc, file, "");
-      m.allow_only({"format", "description", "columns", "delimiter", "decimal"});
-      if (m.string("format") != "springopt-column-map/1") m.fail("format", "must be \"springopt-column-map/1\"");
-      m.string("description", "");
-      so.columns = column_map(m, "columns");
-      reading_options(m, &so);
-    } else {
-      so.columns = column_map(sp, "columns");
-    }
-  }
-  reading_options(sp, &so);
-  if (sp.has("max_errors")) {
-    const int k = sp.integer("max_errors");
-    if (k < 1 || k > 10000) sp.fail("max_errors", "must be an integer in [1, 10000]");
-    so.max_errors = static_cast<std::size_t>(k);
-  }
-  if (sp.has("rate_tolerance")) {
-    so.rate_tolerance = sp.number("rate_tolerance");
-    if (!(so.rate_tolerance > 0.0 && so.rate_tolerance <= 1.0)) sp.fail("rate_tolerance", "must be in (0, 1]");
-  }
-  return so;
-}
 
 const std::vector<std::string>& stock_column_names() { return stock::native_names(); }
 

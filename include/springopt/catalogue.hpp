@@ -33,9 +33,7 @@ struct Series {
   std::vector<double> H0;    ///< free heights [m]; empty = the problem's free height
 };
 
-
-/// Loads a series file; `format` is required there. Throws InputError naming the file.
-Series load_series(const std::string& file);
+// Reading a series from JSON (parse_series, load_series) is in io/catalogue.hpp.
 
 /// Every combination, in this fixed order: n outermost, then material, R, r, and H0
 /// innermost (the last list varies fastest). With H0 empty each design's H0 is unset.
@@ -92,13 +90,8 @@ std::vector<StockItem> parse_stock_list(std::string_view text, const std::string
 std::vector<StockItem> parse_stock_list(std::istream& in, const std::string& where,
                                         const StockListOptions& options = {});
 
-class JsonObject;
-/// The reading options of a problem file's stock space (/search/space): "columns" (an
-/// object, vendor header → column name, or the path of a `springopt-column-map/1` file
-/// resolved against `base_dir`), "delimiter" (",", ";", "tab", "detect"), "decimal"
-/// ("point", "comma", "detect"), "max_errors", "rate_tolerance". The caller sets
-/// `materials`. Throws InputError naming the file, JSON path, value and rule.
-StockListOptions parse_stock_options(const JsonObject& space, const std::string& base_dir);
+// The problem file's reading options of a stock space (parse_stock_options) are in
+// io/catalogue.hpp.
 
 /// Reads and parses a stock list file; messages name the file.
 std::vector<StockItem> load_stock_list(const std::string& file, const StockListOptions& options = {});

@@ -19,9 +19,7 @@ struct Material {
   std::string source;              ///< where E and G come from
 };
 
-
-/// Loads a materials catalogue file {"format": "springopt-materials/1", "materials": [...]}.
-std::vector<Material> load_materials(const std::string& file);
+// Reading materials from JSON (parse_materials, load_materials) is in io/catalogue.hpp.
 
 /// The material with that id, or nullptr.
 const Material* find_material(const std::vector<Material>& mats, int id);

@@ -17,6 +17,10 @@ std::string g6(double x);
 /// magnitude below 2⁵³ as an integer ("10"), as whole_or_number writes coil counts. For
 /// messages that quote a value as its file does. Defined in src/io/json_util.cpp.
 std::string json_number_text(double x, bool whole_as_integer = false);
+/// s as a JSON string literal, quotes included (invalid UTF-8 replaced by U+FFFD), cut to
+/// 80 characters ("..." last) as input_error_message cuts values: a CSV cell or part id
+/// quoted in a message. Defined in src/io/json_util.cpp.
+std::string json_quoted_text(const std::string& s);
 
 /// The names of a table's rows, in the table's order: name(row) for each row.
 template <class Rows, class Name>

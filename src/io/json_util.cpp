@@ -22,6 +22,12 @@ std::string json_number_text(double x, bool whole_as_integer) {
   return (whole_as_integer ? whole_or_number(x) : nlohmann::json(x)).dump();
 }
 
+std::string json_quoted_text(const std::string& s) {
+  std::string v = nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (v.size() > 80) v = v.substr(0, 77) + "...";
+  return v;
+}
+
 std::string input_error_message(const std::string& where, const std::string& path,
                                 const nlohmann::json& value, const std::string& rule) {
   std::string v = value.is_discarded() ? std::string("(missing)") : value.dump();
