@@ -7,10 +7,10 @@
 #include <set>
 #include <sstream>
 
-#include "springopt/io/json_util.hpp"
-#include "springopt/results.hpp"
-#include "springopt/paths.hpp"
-#include "springopt/io/values.hpp"
+#include "springopt/figures.hpp"
+#include "springopt/io/enums.hpp"
+#include "springopt/manufacturing.hpp"
+#include "springopt/types.hpp"
 #include "markup.hpp"
 
 namespace springopt {
@@ -18,25 +18,7 @@ namespace {
 
 using Kind = Expectation::Kind;
 
-// "stage": "all" — every admissible design the run evaluated, pooled.
-constexpr std::size_t kAllStages = std::numeric_limits<std::size_t>::max();
-
-const std::vector<std::pair<const char*, Kind>>& kind_names() {
-  static const std::vector<std::pair<const char*, Kind>> k = {
-      {"selected", Kind::selected},           {"runner_up", Kind::runner_up},
-      {"in_optimal_set", Kind::in_optimal_set}, {"within_margin", Kind::within_margin},
-      {"all_tie", Kind::all_tie},             {"passes_checks", Kind::passes_checks},
-      {"figure_range", Kind::figure_range}};
-  return k;
-}
-
-std::string kind_list() {
-  std::string s;
-  for (const auto& [n, k] : kind_names()) s += (s.empty() ? "" : ", ") + std::string(n);
-  return s;
-}
-
-bool is_membership(Kind k) { return k == Kind::selected || k == Kind::runner_up || k == Kind::in_optimal_set; }
+constexpr std::size_t kAllStages = Expectation::kAllStages;
 
 std::string num(double x, int digits = 6) {
   if (std::isnan(x)) return "undefined";
@@ -57,36 +39,6 @@ std::string design_text(const Design& d) {
   return s.str();
 }
 
-void require_figure(const std::string& name, const std::string& where) {
-  const auto& all = figure_names();
-  if (std::find(all.begin(), all.end(), name) != all.end()) return;
-  std::string list;
-  for (const auto& f : all) list += (list.empty() ? "" : ", ") + f;
-  throw InputError(where + ": value \"" + name + "\": unknown figure (figures: " + list + ")");
-}
-
-std::vector<std::string> check_list(const nlohmann::json& v, const std::string& where) {
-  std::vector<std::string> out;
-  if (v.is_string()) {
-    out.push_back(v.get<std::string>());
-  } else if (v.is_array() && !v.empty()) {
-    for (const auto& x : v) {
-      if (!x.is_string()) throw InputError(input_error_message(where, "", v, "must be \"all\" or an array of check names"));
-      out.push_back(x.get<std::string>());
-    }
-  } else {
-    throw InputError(input_error_message(where, "", v, "must be \"all\" or a non-empty array of check names"));
-  }
-  const auto& names = check_names();
-  for (const std::string& c : out)
-    if (c != "all" && std::find(names.begin(), names.end(), c) == names.end()) {
-      std::string list = "all";
-      for (const auto& n : names) list += ", " + n;
-      throw InputError(input_error_message(where, "", nlohmann::json(c), "unknown check (checks: " + list + ")"));
-    }
-  return out;
-}
-
 // The default sense of a figure: the problem's selection criterion on it, else "max".
 bool default_maximise(const SearchSpec& s, const std::string& figure) {
   for (const Criterion& c : s.selection.criteria)
@@ -95,167 +47,6 @@ bool default_maximise(const SearchSpec& s, const std::string& figure) {
 }
 
 }  // namespace
-
-std::vector<Expectation> parse_expectations(const nlohmann::json& array, const Problem& p,
-                                            const std::string& where, const std::string& path) {
-  if (!array.is_array() || array.empty())
-    throw InputError(input_error_message(where, path, array, "must be a non-empty array of expectations"));
-  std::vector<Expectation> out;
-  std::set<std::string> ids;
-  for (std::size_t i = 0; i < array.size(); ++i) {
-    const JsonObject o(array[i], where, path + "/" + std::to_string(i));
-    o.allow_only({"id", "statement", "kind", "design", "is", "stage", "selection", "figure", "sense", "tie",
-                  "checks", "min", "max", "known_disagreement"});
-    Expectation e;
-    e.where = where + ": " + o.path();
-    e.id = o.string("id");
-    if (e.id.empty()) o.fail("id", "must be a non-empty name");
-    if (!ids.insert(e.id).second) o.fail("id", "is used by an earlier expectation (ids must be unique)");
-    e.statement = o.string("statement", "");
-    const std::string kind = o.string("kind");
-    auto k = std::find_if(kind_names().begin(), kind_names().end(), [&](const auto& x) { return kind == x.first; });
-    if (k == kind_names().end()) o.fail("kind", "must be one of " + kind_list());
-    e.kind = k->second;
-    // The design: an object, or "selected" / "reference".
-    if (o.has("design")) {
-      const nlohmann::json& d = o.at("design");
-      if (d.is_string()) {
-        const std::string t = d.get<std::string>();
-        if (t == "selected") e.design.kind = DesignRef::Kind::selected;
-        else if (t == "reference") e.design.kind = DesignRef::Kind::reference;
-        else o.fail("design", "must be a design object, \"selected\" or \"reference\"");
-      } else {
-        const JsonObject dj = o.object("design");
-        if (dj.has("part") && dj.at("part").is_string() && dj.has("n") == false) {
-          dj.allow_only({"part"});
-          e.design.kind = DesignRef::Kind::part;
-          e.design.part = dj.string("part");
-        } else {
-          e.design.kind = DesignRef::Kind::design;
-          e.design.design = parse_design_object(dj, p);
-        }
-      }
-    } else if (e.kind != Kind::all_tie && e.kind != Kind::figure_range) {
-      o.fail("design", "required for kind \"" + kind + "\" (a design object, \"selected\" or \"reference\")");
-    }
-    if (o.has("is")) {
-      if (!is_membership(e.kind) && e.kind != Kind::all_tie) o.fail("is", "is allowed only for selected, runner_up, in_optimal_set and all_tie");
-      if (!o.at("is").is_boolean()) o.fail("is", "must be true or false");
-      e.is = o.at("is").get<bool>();
-    }
-    if (o.has("stage")) {
-      const nlohmann::json& st = o.at("stage");
-      if (st == "all") {
-        e.stage = kAllStages;
-      } else {
-        if (!st.is_number_integer() || st.get<long long>() < 0)
-          o.fail("stage", "must be a stage index >= 0 (0 = the first stage) or \"all\" (every evaluated design)");
-        e.stage = st.get<std::size_t>();
-      }
-    }
-    if (o.has("selection")) {
-      if (e.kind == Kind::passes_checks || e.kind == Kind::figure_range) o.fail("selection", "has no use for this kind");
-      e.selection = parse_selection(o.at("selection"), where, o.path_of("selection"));
-      for (std::size_t c = 0; c < e.selection->criteria.size(); ++c)
-        require_figure(e.selection->criteria[c].figure, where + ": " + o.path_of("selection") + "/criteria/" + std::to_string(c) + "/figure");
-    }
-    const bool needs_figure = e.kind == Kind::within_margin || e.kind == Kind::all_tie || e.kind == Kind::figure_range;
-    if (needs_figure) {
-      e.figure = o.string("figure");
-      require_figure(e.figure, where + ": " + o.path_of("figure"));
-    } else if (o.has("figure")) {
-      o.fail("figure", "has no use for this kind");
-    }
-    const bool needs_tie = e.kind == Kind::within_margin || e.kind == Kind::all_tie;
-    if (needs_tie) {
-      e.tie = parse_tie_rule(o.at("tie"), where, o.path_of("tie"));
-      e.maximise = o.choice("sense", {"max", "min"}, "max") == "max";
-      e.sense_given = o.has("sense");
-    } else {
-      for (const char* key : {"tie", "sense"})
-        if (o.has(key)) o.fail(key, "has no use for this kind");
-    }
-    if (e.kind == Kind::passes_checks) {
-      e.checks = o.has("checks") ? check_list(o.at("checks"), where + ": " + o.path_of("checks")) : std::vector<std::string>{"all"};
-    } else if (o.has("checks")) {
-      o.fail("checks", "has no use for this kind");
-    }
-    if (e.kind == Kind::figure_range) {
-      if (o.has("min")) e.min = o.number("min");
-      if (o.has("max")) e.max = o.number("max");
-      if (!e.min && !e.max) o.fail_here("a figure_range needs \"min\", \"max\" or both");
-      if (e.min && e.max && *e.min > *e.max) o.fail("max", "must be >= min");
-    } else {
-      for (const char* key : {"min", "max"})
-        if (o.has(key)) o.fail(key, "has no use for this kind");
-    }
-    if (o.has("known_disagreement")) {
-      e.known_disagreement = o.string("known_disagreement");
-      if (e.known_disagreement.empty()) o.fail("known_disagreement", "must say what the disagreement is (non-empty)");
-    }
-    out.push_back(std::move(e));
-  }
-  return out;
-}
-
-Expectation parse_expectation_text(const std::string& text, const Problem& p, int index) {
-  const std::string where = "--expect " + std::to_string(index);
-  std::istringstream in(text);
-  std::vector<std::string> w;
-  for (std::string t; in >> t;) w.push_back(t);
-  auto fail = [&](const std::string& rule) -> Expectation {
-    throw InputError(where + " \"" + text + "\": " + rule);
-  };
-  if (w.empty()) return fail("empty expectation");
-  nlohmann::json j = {{"id", "cli-" + std::to_string(index)}, {"statement", text}};
-  std::string kind = w[0];
-  if (kind == "not_selected" || kind == "not_in_optimal_set" || kind == "not_runner_up") {
-    kind = kind.substr(4);
-    j["is"] = false;
-  }
-  j["kind"] = kind;
-  std::size_t at = 1;
-  auto design_word = [&](bool required) {
-    if (at < w.size() && (w[at] == "selected" || w[at] == "reference")) {
-      j["design"] = w[at++];
-    } else if (at < w.size() && w[at].find('=') != std::string::npos) {
-      j["design"] = to_json(parse_design(w[at++]));
-    } else if (required) {
-      fail("needs a design (n=10,material=4,R=0.015,r=0.0015, \"selected\" or \"reference\")");
-    }
-  };
-  if (kind == "selected" || kind == "runner_up" || kind == "in_optimal_set" || kind == "passes_checks") {
-    design_word(true);
-  } else if (kind == "within_margin") {
-    design_word(true);
-    if (at >= w.size()) fail("needs a figure and a tie rule, e.g. \"A_w relative 0.003\"");
-    j["figure"] = w[at++];
-    if (at >= w.size()) fail("needs a tie rule: error_estimate, relative V, absolute V or none");
-    j["tie"] = {{"kind", w[at++]}};
-    if (at < w.size()) {
-      char* end = nullptr;
-      const double v = std::strtod(w[at].c_str(), &end);
-      if (*end != '\0') fail("\"" + w[at] + "\" is not a number");
-      j["tie"]["value"] = v;
-      ++at;
-    }
-  } else if (kind == "figure_range") {
-    design_word(false);
-    if (w.size() - at != 3) fail("needs FIGURE MIN MAX, e.g. \"figure_range A_w 0.039 0.040\"");
-    j["figure"] = w[at++];
-    for (const char* key : {"min", "max"}) {
-      char* end = nullptr;
-      const double v = std::strtod(w[at].c_str(), &end);
-      if (*end != '\0' || !std::isfinite(v)) fail("\"" + w[at] + "\" is not a number");
-      j[key] = v;
-      ++at;
-    }
-  } else {
-    fail("unknown kind (kinds: selected, not_selected, runner_up, in_optimal_set, not_in_optimal_set, within_margin, passes_checks, figure_range)");
-  }
-  if (at != w.size()) fail("unexpected \"" + w[at] + "\"");
-  return parse_expectations(nlohmann::json::array({j}), p, where, "").front();
-}
 
 std::string Verdict::status() const {
   if (known_disagreement) return holds ? "UNEXPECTED PASS" : "known disagreement (fails)";
@@ -507,31 +298,6 @@ std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, cons
     all.push_back(r);
   }
   return all;
-}
-
-RebuiltRun rebuild_from_results(const nlohmann::json& j, const std::string& file) {
-  RebuiltRun r;
-  try {
-    const std::string pfile = j.at("problem").at("file");
-    r.problem = parse_problem(j.at("problem").at("document"), pfile, folder_of(pfile));
-    r.problem.file = pfile;
-    r.spec = parse_study(j.at("problem").at("document"), r.problem);
-    for (const auto& d : j.at("designs")) r.out.evaluations.push_back(evaluation_from_json(d));
-    const std::size_t n = r.out.evaluations.size();
-    for (const auto& st : j.at("stages")) {
-      StageOutcome so;
-      so.name = st.at("name");
-      so.members = st.at("members").get<std::vector<std::size_t>>();
-      for (std::size_t i : so.members)
-        if (i >= n) throw InputError(input_error_message(file, "/stages", nlohmann::json(i), "member id out of range"));
-      r.out.stages.push_back(so);
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + ": not a readable results file (" + e.what() + ")");
-  }
-  if (r.out.stages.empty()) throw InputError(input_error_message(file, "/stages", j.at("stages"), "must hold at least one stage"));
-  rank_and_select(r.spec, r.out.stages.back().members, &r.out);
-  return r;
 }
 
 std::string verdict_lines(const std::vector<Verdict>& v) {

@@ -6,12 +6,12 @@
 // one holds, 1 when one fails, 2 on bad input.
 #pragma once
 
+#include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "springopt/search.hpp"
 
@@ -42,7 +42,8 @@ struct Expectation {
   DesignRef design;
   bool is = true;            ///< membership kinds and all_tie: expected outcome
   /// Stage whose outcome is meant: index into SearchOutcome::stages; nullopt = final;
-  /// SIZE_MAX ("stage": "all") = every admissible design the run evaluated, pooled.
+  /// kAllStages ("stage": "all") = every admissible design the run evaluated, pooled.
+  static constexpr std::size_t kAllStages = std::numeric_limits<std::size_t>::max();
   std::optional<std::size_t> stage;
   /// A selection rule to apply instead of the problem's (e.g. a tolerance-tie or robust
   /// rule), over the same admissible designs of the same stage.
@@ -60,20 +61,8 @@ struct Expectation {
   std::string where;         ///< file and JSON path, or "--expect N", for messages
 };
 
-/// Parses an "expect" array (docs/CI.md) found in `where` at JSON path `path`. Designs are
-/// checked against the problem (known material …); figures against figure_names().
-/// Throws InputError naming file, JSON path, value and rule.
-std::vector<Expectation> parse_expectations(const nlohmann::json& array, const Problem& p,
-                                            const std::string& where, const std::string& path);
-
-/// Parses one expectation given on the command line, e.g.
-///   "selected n=10,material=4,R=0.015,r=0.0015"
-///   "in_optimal_set n=10,material=4,R=0.015,r=0.0015"
-///   "not_in_optimal_set …", "not_selected …", "runner_up …"
-///   "within_margin n=…  A_w relative 0.003" (tie kinds: error_estimate, relative V, absolute V, none)
-///   "passes_checks n=…", "figure_range A_w 0.039 0.040" (the selected design)
-/// `index` numbers it in messages ("--expect 2"). Throws InputError.
-Expectation parse_expectation_text(const std::string& text, const Problem& p, int index);
+// Reading expectations (parse_expectations, parse_expectation_text) and a run rebuilt from
+// a results file (rebuild_from_results) are in io/expect.hpp.
 
 /// One verdict line.
 struct Verdict {
@@ -93,16 +82,12 @@ struct Verdict {
 std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, const SearchSpec& s,
                                         const SearchOutcome& out);
 
-/// A search outcome rebuilt from a results file (springopt-results/1): the problem from its
-/// embedded document (catalogues resolved against the recorded problem file's folder), the
-/// designs and their figures as written, each stage's members, and the selections
-/// recomputed from those figures with the problem's rule (as `springopt merge` does).
+/// A search outcome rebuilt from a results file (io/expect.hpp: rebuild_from_results).
 struct RebuiltRun {
   Problem problem;
   SearchSpec spec;
   SearchOutcome out;
 };
-RebuiltRun rebuild_from_results(const nlohmann::json& results, const std::string& file);
 
 /// One line per verdict: "[pass] id: expected …; found …; margin …; rule …".
 std::string verdict_lines(const std::vector<Verdict>& v);

@@ -43,7 +43,7 @@ struct Problem {
   /// Manufacturing tolerances (/tolerances, docs/TOLERANCES.md): when set, every
   /// evaluation also gives the intervals of its figures over the tolerance box.
   std::optional<ToleranceSpec> tolerances;
-  /// The whole document as read, as compact JSON text (nlohmann's dump()): what the
+  /// The whole document as read, as compact JSON text (the JSON library's compact dump): what the
   /// results file embeds (/problem/document) and digests, and what the io layer reads the
   /// study from (io/load.hpp: parse_search). Empty for a Problem not read from a document.
   std::string document;

@@ -12,7 +12,7 @@ namespace springopt {
 /// 0.015, 1.5e-05, 2.5e+09, nan, inf.
 std::string g6(double x);
 
-/// x as the JSON files spell it (nlohmann's dump(): the shortest text that reads back to x,
+/// x as the JSON files spell it (the JSON library's dump: the shortest text that reads back to x,
 /// "10.0" for a whole double, "null" for NaN or ±inf); with `whole_as_integer`, a whole x of
 /// magnitude below 2⁵³ as an integer ("10"), as whole_or_number writes coil counts. For
 /// messages that quote a value as its file does. Defined in src/io/json_util.cpp.

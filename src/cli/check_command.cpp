@@ -7,7 +7,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
-#include "springopt/expect.hpp"
+#include "springopt/io/expect.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/io/problem.hpp"
 #include "springopt/results.hpp"

@@ -5,6 +5,7 @@
 #include "springopt/io/catalogue.hpp"
 #include "springopt/io/enums.hpp"
 #include "springopt/io/evaluation.hpp"
+#include "springopt/io/expect.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/io/load.hpp"
 #include "springopt/io/manufacturing.hpp"
