@@ -130,73 +130,57 @@ std::vector<double> hypervolume_reference(const SearchSpec& s, const std::vector
   return ref;
 }
 
-nlohmann::json front_json(const SearchSpec& s, const SearchOutcome& out) {
-  using nlohmann::json;
+FrontSummary front_summary(const SearchSpec& s, const SearchOutcome& out) {
+  FrontSummary f;
   std::vector<std::size_t> adm;
   for (std::size_t i = 0; i < out.evaluations.size(); ++i)
     if (out.admissible[i]) adm.push_back(i);
-  json j;
-  j["objectives"] = json::array();
-  for (const Objective& o : s.objectives) j["objectives"].push_back({{"figure", o.figure}, {"sense", o.maximise ? "max" : "min"}});
-  j["of"] = "the " + std::to_string(adm.size()) + " admissible designs of the " + std::to_string(out.evaluations.size()) +
-            " this file reports: the designs that fail a constraint are not in it, nor is a reference design the search did not evaluate";
-  const std::vector<std::size_t> front = front_of(s, out.evaluations, adm, false);
-  j["members"] = front;
+  f.of = "the " + std::to_string(adm.size()) + " admissible designs of the " + std::to_string(out.evaluations.size()) +
+         " this file reports: the designs that fail a constraint are not in it, nor is a reference design the search did not evaluate";
+  f.members = front_of(s, out.evaluations, adm, false);
   // Reported designs outside that set that dominate a front member: said, not hidden.
-  json dominated = json::array();
-  for (std::size_t f : front) {
-    const std::vector<double> a = objective_vector(s, out.evaluations[f]);
+  for (std::size_t m : f.members) {
+    const std::vector<double> a = objective_vector(s, out.evaluations[m]);
     for (std::size_t i = 0; i < out.evaluations.size(); ++i) {
       // Outside the set but meeting every constraint (e.g. a reference design the search
       // did not evaluate); designs that fail a constraint are rightly not in the front.
       if (out.admissible[i] || !meets_constraints(s, out.evaluations[i])) continue;
       const std::vector<double> b = objective_vector(s, out.evaluations[i]);
       if (all_finite(b) && dominates(b, a)) {
-        dominated.push_back({{"member", f}, {"dominated_by", i}});
+        f.dominated_by.emplace_back(m, i);
         break;
       }
     }
   }
-  j["dominated_by_designs_outside_it"] = dominated;
   std::vector<std::vector<double>> pts;
-  for (std::size_t i : front) pts.push_back(objective_vector(s, out.evaluations[i]));
+  for (std::size_t i : f.members) pts.push_back(objective_vector(s, out.evaluations[i]));
   if (!pts.empty()) {
     const std::vector<double> cs = compromise_scores(pts);
     const std::optional<std::size_t> k = knee_point(pts);
-    j["knee"] = k ? json(front[*k]) : json();
-    if (!k)
-      j["knee_note"] = "no knee: no front design between the extremes lies beyond the plane through them in "
-                       "normalised objectives (the front is straight or bends away from the ideal point)";
-    j["compromise"] = front[std::max_element(cs.begin(), cs.end()) - cs.begin()];
-  } else {
-    j["knee"] = nullptr;
-    j["compromise"] = nullptr;
+    if (k) f.knee = f.members[*k];
+    else
+      f.knee_note = "no knee: no front design between the extremes lies beyond the plane through them in "
+                    "normalised objectives (the front is straight or bends away from the ideal point)";
+    f.compromise = f.members[static_cast<std::size_t>(std::max_element(cs.begin(), cs.end()) - cs.begin())];
   }
   if (!pts.empty() && s.objectives.size() <= 3) {
-    bool declared = false;
-    const std::vector<double> ref = hypervolume_reference(s, pts, &declared);
-    json r = json::array();
-    for (std::size_t k = 0; k < ref.size(); ++k) r.push_back(s.objectives[k].maximise ? ref[k] : -ref[k]);
-    j["hypervolume"] = {{"value", hypervolume(pts, ref)},
-                        {"reference", r},
-                        {"reference_source", declared ? "declared in /objectives/*/reference"
-                                                      : "derived: the front's nadir moved by 10 % of its range"},
-                        {"algorithm", s.objectives.size() == 3 ? "HSO slicing, exact" : "sort and sweep, exact"}};
-  } else {
-    j["hypervolume"] = nullptr;
+    FrontSummary::Hypervolume h;
+    const std::vector<double> ref = hypervolume_reference(s, pts, &h.declared);
+    for (std::size_t k = 0; k < ref.size(); ++k) h.reference.push_back(s.objectives[k].maximise ? ref[k] : -ref[k]);
+    h.value = hypervolume(pts, ref);
+    h.algorithm = s.objectives.size() == 3 ? "HSO slicing, exact" : "sort and sweep, exact";
+    f.hypervolume = h;
   }
   if (errors_known(s)) {
-    j["epsilon_front"] = front_of(s, out.evaluations, adm, true);
+    f.epsilon_front = front_of(s, out.evaluations, adm, true);
   } else {
-    j["epsilon_front"] = nullptr;
     std::string none;
     for (const Objective& o : s.objectives)
       if (!figure_has_error(o.figure)) none += (none.empty() ? "" : ", ") + o.figure;
-    j["epsilon_front_note"] = "no error estimate for " + none + " (docs/FIGURES.md)";
+    f.epsilon_front_note = "no error estimate for " + none + " (docs/FIGURES.md)";
   }
   // Rank correlations of each pair of objectives (oriented: larger is better) over the
   // admissible designs with both defined: negative means the pair conflicts.
-  json corr = json::array();
   for (std::size_t a = 0; a < s.objectives.size(); ++a)
     for (std::size_t b = a + 1; b < s.objectives.size(); ++b) {
       std::vector<double> x, y;
@@ -204,13 +188,58 @@ nlohmann::json front_json(const SearchSpec& s, const SearchOutcome& out) {
         const std::vector<double> v = objective_vector(s, out.evaluations[i]);
         if (std::isfinite(v[a]) && std::isfinite(v[b])) x.push_back(v[a]), y.push_back(v[b]);
       }
-      json c = {{"a", s.objectives[a].figure}, {"b", s.objectives[b].figure}, {"designs", x.size()}};
+      FrontSummary::Correlation c;
+      c.a = s.objectives[a].figure;
+      c.b = s.objectives[b].figure;
+      c.designs = x.size();
       const bool ok = x.size() >= 2;
-      const double rho = ok ? spearman(x, y) : NAN, tau = ok ? kendall_tau_b(x, y) : NAN;
-      c["spearman"] = std::isfinite(rho) ? json(rho) : json();
-      c["kendall_tau_b"] = std::isfinite(tau) ? json(tau) : json();
-      corr.push_back(c);
+      c.spearman = ok ? spearman(x, y) : NAN;
+      c.kendall_tau_b = ok ? kendall_tau_b(x, y) : NAN;
+      f.rank_correlations.push_back(c);
     }
+  return f;
+}
+
+nlohmann::json front_json(const SearchSpec& s, const SearchOutcome& out) {
+  using nlohmann::json;
+  const FrontSummary f = front_summary(s, out);
+  auto num_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };
+  json j;
+  j["objectives"] = json::array();
+  for (const Objective& o : s.objectives) j["objectives"].push_back({{"figure", o.figure}, {"sense", o.maximise ? "max" : "min"}});
+  j["of"] = f.of;
+  j["members"] = f.members;
+  json dominated = json::array();
+  for (const auto& [m, i] : f.dominated_by) dominated.push_back({{"member", m}, {"dominated_by", i}});
+  j["dominated_by_designs_outside_it"] = dominated;
+  if (!f.members.empty()) {
+    j["knee"] = f.knee ? json(*f.knee) : json();
+    if (!f.knee) j["knee_note"] = f.knee_note;
+    j["compromise"] = *f.compromise;
+  } else {
+    j["knee"] = nullptr;
+    j["compromise"] = nullptr;
+  }
+  if (f.hypervolume) {
+    const FrontSummary::Hypervolume& h = *f.hypervolume;
+    j["hypervolume"] = {{"value", h.value},
+                        {"reference", h.reference},
+                        {"reference_source", h.declared ? "declared in /objectives/*/reference"
+                                                        : "derived: the front's nadir moved by 10 % of its range"},
+                        {"algorithm", h.algorithm}};
+  } else {
+    j["hypervolume"] = nullptr;
+  }
+  if (f.epsilon_front) {
+    j["epsilon_front"] = *f.epsilon_front;
+  } else {
+    j["epsilon_front"] = nullptr;
+    j["epsilon_front_note"] = f.epsilon_front_note;
+  }
+  json corr = json::array();
+  for (const FrontSummary::Correlation& c : f.rank_correlations)
+    corr.push_back({{"a", c.a}, {"b", c.b}, {"designs", c.designs}, {"spearman", num_or_null(c.spearman)},
+                    {"kendall_tau_b", num_or_null(c.kendall_tau_b)}});
   j["rank_correlations"] = corr;
   return j;
 }

@@ -4,8 +4,10 @@
 // and the rank correlations of its objectives.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 
@@ -24,6 +26,42 @@ std::vector<double> objective_vector(const SearchSpec& s, const Evaluation& e);
 SelectionResult select_on_front(const SearchSpec& s, const std::vector<Evaluation>& evs,
                                 const std::vector<std::size_t>& candidates);
 
+
+/// The summary of the admissible designs' Pareto front over the spec's objectives, as a
+/// results file's "front" object gives it (docs/RESULTS-FORMAT.md; io/study.hpp front_json
+/// writes it): which set it is the front of, its members, the designs outside that set
+/// that dominate a member, its knee and compromise, its hypervolume, its ε front and the
+/// rank correlations of each pair of objectives. Indices are into out.evaluations.
+struct FrontSummary {
+  std::string of;  ///< which set it is the front of, in words
+  std::vector<std::size_t> members;
+  /// (member, design) pairs: a design outside the admissible set that meets every
+  /// constraint (e.g. a reference the search did not evaluate) and dominates the member.
+  std::vector<std::pair<std::size_t, std::size_t>> dominated_by;
+  std::optional<std::size_t> knee, compromise;  ///< nullopt when the front is empty (knee: or has none)
+  std::string knee_note;                        ///< why there is no knee ("" when there is one or no front)
+  /// Hypervolume (objectives ≤ 3 and a non-empty front): value, the reference point in the
+  /// objectives' own senses, whether it was declared, and the algorithm.
+  struct Hypervolume {
+    double value = 0.0;
+    std::vector<double> reference;
+    bool declared = false;
+    std::string algorithm;
+  };
+  std::optional<Hypervolume> hypervolume;
+  std::optional<std::vector<std::size_t>> epsilon_front;  ///< nullopt: some objective has no error estimate
+  std::string epsilon_front_note;                         ///< then which
+  struct Correlation {
+    std::string a, b;
+    std::size_t designs = 0;
+    double spearman = 0.0, kendall_tau_b = 0.0;  ///< NaN when undefined (fewer than 2 designs)
+  };
+  std::vector<Correlation> rank_correlations;
+};
+
+/// The front summary of an outcome of `s` (a pure function of the evaluations, their
+/// admissibility and the objectives).
+FrontSummary front_summary(const SearchSpec& s, const SearchOutcome& out);
 
 /// Hypervolume reference point (oriented: larger is better) for the objectives: declared
 /// values where every objective declares one (`declared` = true), else the front's nadir
