@@ -308,15 +308,29 @@ TEST_F(Report, AResultWithoutAdmissibleDesignsStillGetsItsStageFigures) {
 
 // ---- Stage views -------------------------------------------------------------------------
 
-json design(int n, int material, double R, double r, double A_w, double min_fJ) {
-  return {{"design", {{"n", n}, {"material", material}, {"R", R}, {"r", r}}},
-          {"spring", {{"n", n}, {"R", R}, {"r", r}, {"E", 2e11}, {"G", 8e10}, {"H0", 0.105}}},
-          {"A_w", A_w}, {"min_fJ", min_fJ}, {"admissible", true}};
+Evaluation design(int n, int material, double R, double r, double A_w, double min_fJ) {
+  Evaluation e;
+  e.design.n = n;
+  e.design.material = material;
+  e.design.R = R;
+  e.design.r = r;
+  e.spring = Spring{static_cast<double>(n), R, r, 2e11, 8e10, 0.105};
+  e.workspace.A_w = A_w;
+  e.workspace.min_fJ = min_fJ;
+  return e;
+}
+
+/// An outcome of these evaluations, all admissible.
+SearchOutcome outcome(std::vector<Evaluation> evs) {
+  SearchOutcome o;
+  o.admissible.assign(evs.size(), true);
+  o.evaluations = std::move(evs);
+  return o;
 }
 
 TEST(ReportViews, DetectTheVaryingParametersOfAStage) {
-  const json designs = {design(5, 1, 0.02, 0.0015, 0.030, 2.0), design(5, 4, 0.02, 0.0015, 0.031, 1.0),
-                        design(10, 1, 0.02, 0.0015, 0.032, 3.0), design(10, 4, 0.02, 0.0015, 0.033, 4.0)};
+  const SearchOutcome designs = outcome({design(5, 1, 0.02, 0.0015, 0.030, 2.0), design(5, 4, 0.02, 0.0015, 0.031, 1.0),
+                                        design(10, 1, 0.02, 0.0015, 0.032, 3.0), design(10, 4, 0.02, 0.0015, 0.033, 4.0)});
   EXPECT_EQ(varying_parameters(designs, {0, 1, 2, 3}), (std::vector<std::string>{"n", "material"}));
   EXPECT_EQ(varying_parameters(designs, {0, 2}), (std::vector<std::string>{"n"}));
   EXPECT_TRUE(varying_parameters(designs, {1}).empty());
@@ -335,9 +349,9 @@ TEST(ReportViews, DetectTheVaryingParametersOfAStage) {
 TEST(ReportViews, AggregateTheBestOverTheOtherParametersWhenMoreVary) {
   // Two n × one material × two R: the (n, material) view takes the best over R, and the
   // best A_w and the best min f_J may come from different designs.
-  const json designs = {design(5, 1, 0.015, 0.0015, 0.030, 2.0), design(5, 1, 0.02, 0.0015, 0.035, 1.0),
-                        design(10, 1, 0.015, 0.0015, 0.032, 3.0), design(10, 1, 0.02, 0.0015, 0.031, 4.0),
-                        design(5, 4, 0.015, 0.0015, 0.020, 2.5), design(10, 4, 0.02, 0.0015, 0.021, 0.5)};
+  const SearchOutcome designs = outcome({design(5, 1, 0.015, 0.0015, 0.030, 2.0), design(5, 1, 0.02, 0.0015, 0.035, 1.0),
+                                        design(10, 1, 0.015, 0.0015, 0.032, 3.0), design(10, 1, 0.02, 0.0015, 0.031, 4.0),
+                                        design(5, 4, 0.015, 0.0015, 0.020, 2.5), design(10, 4, 0.02, 0.0015, 0.021, 0.5)});
   const auto views = stage_views(designs, {0, 1, 2, 3, 4, 5});
   ASSERT_EQ(views.size(), 2u);
   EXPECT_EQ(views[0].x, "n");
@@ -356,11 +370,11 @@ TEST(ReportViews, AggregateTheBestOverTheOtherParametersWhenMoreVary) {
 }
 
 TEST(ReportViews, AggregateOverTheAdmissibleDesignsWhereThereAreAny) {
-  json designs = {design(5, 1, 0.015, 0.0015, 0.030, 2.0), design(5, 1, 0.02, 0.0015, 0.035, 3.0),
-                  design(10, 1, 0.015, 0.0015, 0.032, 3.0), design(10, 1, 0.02, 0.0015, 0.031, 4.0),
-                  design(5, 4, 0.015, 0.0015, 0.020, 2.5), design(10, 4, 0.02, 0.0015, 0.021, 0.5)};
-  designs[1]["admissible"] = false;                          // the best at n = 5, material 1
-  designs[4]["admissible"] = designs[5]["admissible"] = false;  // all of material 4
+  SearchOutcome designs = outcome({design(5, 1, 0.015, 0.0015, 0.030, 2.0), design(5, 1, 0.02, 0.0015, 0.035, 3.0),
+                                  design(10, 1, 0.015, 0.0015, 0.032, 3.0), design(10, 1, 0.02, 0.0015, 0.031, 4.0),
+                                  design(5, 4, 0.015, 0.0015, 0.020, 2.5), design(10, 4, 0.02, 0.0015, 0.021, 0.5)});
+  designs.admissible[1] = false;                                 // the best at n = 5, material 1
+  designs.admissible[4] = designs.admissible[5] = false;         // all of material 4
   const auto views = stage_views(designs, {0, 1, 2, 3, 4, 5});
   const LinePoint& p5 = views[0].lines[0].points[0];  // material 1, n = 5: only #0 counts
   EXPECT_EQ(p5.A_w_id, 0u);

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "springopt/design_maps.hpp"
+#include "springopt/search.hpp"
 
 namespace springopt {
 
@@ -26,9 +27,9 @@ struct ReportOptions {
 };
 
 /// The design parameters (n, material, R, r, H0; in that order) that take more than one
-/// value among the designs `ids` of the results' "designs" array. H0 is the spring's
-/// effective free height.
-std::vector<std::string> varying_parameters(const nlohmann::json& designs, const std::vector<std::size_t>& ids);
+/// value among the evaluations `ids` of `out` (ids out of range are skipped). H0 is the
+/// spring's effective free height.
+std::vector<std::string> varying_parameters(const SearchOutcome& out, const std::vector<std::size_t>& ids);
 
 /// One line of a per-stage plot: the line parameter's value and, per x value, the figure
 /// (aggregated when other parameters vary) and the design it comes from.
@@ -56,7 +57,7 @@ struct LineView {
 /// The views of the stage with these members: one view of the two (or one) varying
 /// parameters, or, when more vary, (n, material) and (R, r) (then H0) aggregated over
 /// the rest. The abscissa is the first varying of n, R, r, H0; material is a line.
-std::vector<LineView> stage_views(const nlohmann::json& designs, const std::vector<std::size_t>& members);
+std::vector<LineView> stage_views(const SearchOutcome& out, const std::vector<std::size_t>& members);
 
 /// One figure of the report: files STEM.png, STEM.svg, STEM.gp and its data file(s).
 struct ReportFigure {

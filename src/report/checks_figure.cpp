@@ -14,14 +14,12 @@ std::vector<Fig> checks_figures(const json& results, const std::vector<Row>& row
   std::set<std::string> advisory;
   std::size_t with = 0;
   for (const Row& r : rows) {
-    if (r.checks.is_null()) continue;
+    if (r.checks.empty()) continue;
     ++with;
-    for (auto it = r.checks.begin(); it != r.checks.end(); ++it) {
-      if (!counts.count(it.key())) names.push_back(it.key());
-      std::string st = it.value().is_object() ? it.value().value("status", std::string("unknown")) : "unknown";
-      if (st != "pass" && st != "fail" && st != "not_evaluable") st = "other";
-      if (it.value().is_object() && it.value().value("advisory", false)) advisory.insert(it.key());
-      ++counts[it.key()][st];
+    for (const CheckResult* c : r.checks) {
+      if (!counts.count(c->name)) names.push_back(c->name);
+      if (c->advisory) advisory.insert(c->name);
+      ++counts[c->name][status_name(c->status)];
     }
   }
   if (!with) {
@@ -35,7 +33,7 @@ std::vector<Fig> checks_figures(const json& results, const std::vector<Row>& row
   f.meta.section = "checks";
   f.meta.data_files = {"checks.dat"};
   std::ostringstream d;
-  const json* sel = mk.selected && *mk.selected < rows.size() && !rows[*mk.selected].checks.is_null() ? &rows[*mk.selected].checks : nullptr;
+  const Row* sel = mk.selected && *mk.selected < rows.size() && !rows[*mk.selected].checks.empty() ? &rows[*mk.selected] : nullptr;
   d << "# manufacturability checks over the " << with << " designs that carry them\n"
     << "# columns: check pass fail not_evaluable other total selected_status(0 pass, 1 fail, 2 not_evaluable, 3 other, -1 none) "
        "selected_colour\n";
@@ -43,10 +41,9 @@ std::vector<Fig> checks_figures(const json& results, const std::vector<Row>& row
   for (const std::string& n : names) {
     auto& c = counts[n];
     int code = -1;
-    if (sel && sel->contains(n) && sel->at(n).is_object()) {
-      const std::string st = sel->at(n).value("status", std::string());
-      code = st == "pass" ? 0 : st == "fail" ? 1 : st == "not_evaluable" ? 2 : 3;
-    }
+    if (sel)
+      for (const CheckResult* c : sel->checks)
+        if (c->name == n) code = c->status == CheckResult::Status::pass ? 0 : c->status == CheckResult::Status::fail ? 1 : 2;
     d << gq(advisory.count(n) ? n + " (advisory)" : n) << ' ' << c["pass"] << ' ' << c["fail"] << ' ' << c["not_evaluable"] << ' '
       << c["other"] << ' ' << c["pass"] + c["fail"] + c["not_evaluable"] + c["other"] << ' ' << code << ' '
       << (code >= 0 ? colours[code] : 0) << '\n';

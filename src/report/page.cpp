@@ -11,6 +11,7 @@
 #include "front_table.hpp"
 #include "gnuplot.hpp"
 #include "html.hpp"
+#include "springopt/io/evaluation.hpp"
 #include "springopt/verdict.hpp"
 
 namespace springopt {
@@ -37,11 +38,7 @@ std::string margin_table(const json& results, const json& other, const std::vect
   // A lexicographic rule's criteria; a front rule's objectives (it has no criteria).
   json by = results.value("selection_rule", json::object()).value("criteria", json::array());
   if (by.empty()) by = results.value("objectives", json::array());
-  auto value = [&](const Row& r, const std::string& fig) {
-    if (fig == "A_w") return r.A_w;
-    if (fig == "min_fJ") return r.min_fJ;
-    return num(r.figures, fig.c_str());
-  };
+  auto value = [&](const Row& r, const std::string& fig) { return row_figure(r, fig); };
   for (const json& c : by) {
     const std::string fig = c.value("figure", std::string("?"));
     const double sel = value(rows[*mk.selected], fig);
@@ -88,7 +85,14 @@ ReportOutcome write_report(const json& results, const DesignFigureData& dd, cons
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(dir_name);
   ReportOutcome out;
-  std::vector<Row> rows = rows_of(results.at("designs"));
+  // The evaluations and their admissibility, read from the results' designs (until the
+  // report takes the typed Results).
+  SearchOutcome outcome;
+  for (const json& d : results.at("designs")) {
+    outcome.evaluations.push_back(evaluation_from_json(d));
+    outcome.admissible.push_back(d.value("admissible", false));
+  }
+  std::vector<Row> rows = rows_of(outcome);
   for (Row& r : rows) r.admissible_text = admissibility_text(results, results.at("designs").at(r.id));
   {
     std::set<std::size_t> members;
@@ -247,7 +251,7 @@ ReportOutcome write_report(const json& results, const DesignFigureData& dd, cons
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const json& st = stages.at(si);
     const std::vector<std::size_t> members = ids_of(st.value("members", json::array()));
-    const std::vector<std::string> vary = varying_parameters(results.at("designs"), members);
+    const std::vector<std::string> vary = varying_parameters(rows, members);
     std::string vs;
     for (const auto& v : vary) vs += (vs.empty() ? "" : ", ") + v;
     h << "<h3>" << html(st.value("name", "stage " + std::to_string(si + 1))) << "</h3>\n";
@@ -300,21 +304,17 @@ ReportOutcome write_report(const json& results, const DesignFigureData& dd, cons
 
   h << "<h2 id=\"checks\">Manufacturability checks</h2>\n";
   bool any_checks = false;
-  for (const Row& r : rows) any_checks = any_checks || !r.checks.is_null();
+  for (const Row& r : rows) any_checks = any_checks || !r.checks.empty();
   if (!any_checks) {
     h << "<p class=\"note\">The designs in this results file carry no manufacturability checks (no \"checks\" object per "
          "design), so there is no checks figure.</p>\n";
   } else {
     section_figs("checks");
-    if (mk.selected && *mk.selected < rows.size() && !rows[*mk.selected].checks.is_null()) {
+    if (mk.selected && *mk.selected < rows.size() && !rows[*mk.selected].checks.empty()) {
       std::vector<std::vector<std::string>> body;
-      const json& cs = rows[*mk.selected].checks;
-      for (auto it = cs.begin(); it != cs.end(); ++it) {
-        const json& c = it.value();
-        body.push_back({it.key(), human(num(c, "value"), 5), c.value("relation", std::string("")), human(num(c, "limit"), 5),
-                        c.is_object() ? c.value("unit", std::string("")) : "", c.is_object() ? c.value("status", std::string("?")) : "?",
-                        c.is_object() && c.value("advisory", false) ? "advisory" : "", c.is_object() ? c.value("basis", std::string("")) : ""});
-      }
+      for (const CheckResult* c : rows[*mk.selected].checks)
+        body.push_back({c->name, human(c->value, 5), c->relation, human(c->limit, 5), c->unit, status_name(c->status),
+                        c->advisory ? "advisory" : "", c->basis});
       h << "<h3>Checks of the selected design</h3>\n" << table({"check", "value", "relation", "limit", "unit", "status", "", "basis"}, body);
     } else {
       h << "<p class=\"note\">The selected design carries no checks.</p>\n";

@@ -1,43 +1,47 @@
 // The report's reading of a results file (rows.hpp).
 #include "rows.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "springopt/figures.hpp"
+#include "springopt/io/enums.hpp"
 
 
 namespace springopt::report_detail {
 
-Row row_of(const json& d, std::size_t id) {
+Row row_of(const SearchOutcome& out, std::size_t id) {
   Row r;
   r.id = id;
-  r.design = d.value("design", json::object());
-  const json sp = d.value("spring", json::object());
-  r.n = num(r.design, "n");
-  r.material = num(r.design, "material");
-  r.R = num(r.design, "R");
-  r.r = num(r.design, "r");
-  r.H0 = std::isfinite(num(sp, "H0")) ? num(sp, "H0") : num(r.design, "H0");
-  r.E = num(sp, "E");
-  r.G = num(sp, "G");
-  r.A_w = num(d, "A_w");
-  r.A_w_error = num(d, "A_w_error");
-  r.A_xy = num(d, "A_xy");
-  r.min_fJ = num(d, "min_fJ");
-  if (d.contains("min_fJ_pose")) {
-    r.fJ_y = num(d.at("min_fJ_pose"), "y");
-    r.fJ_theta = num(d.at("min_fJ_pose"), "theta");
-  }
-  r.admissible = d.value("admissible", false);
-  r.figures = d.value("figures", json::object());
-  if (d.contains("checks") && d.at("checks").is_object() && !d.at("checks").empty()) r.checks = d.at("checks");
+  const Evaluation& e = out.evaluations.at(id);
+  r.e = &e;
+  r.n = e.design.n;
+  r.material = e.design.material;
+  r.R = e.design.R;
+  r.r = e.design.r;
+  r.H0 = e.spring.H0;
+  r.E = e.spring.E;
+  r.G = e.spring.G;
+  r.A_w = e.workspace.A_w;
+  r.A_w_error = e.workspace.A_w_error;
+  r.A_xy = e.workspace.A_xy;
+  r.min_fJ = e.workspace.min_fJ;
+  r.fJ_y = e.workspace.min_fJ_pose.y;
+  r.fJ_theta = e.workspace.min_fJ_pose.theta;
+  r.admissible = id < out.admissible.size() && out.admissible[id];
+  for (const CheckResult& c : e.checks) r.checks.push_back(&c);
+  std::stable_sort(r.checks.begin(), r.checks.end(), [](const CheckResult* a, const CheckResult* b) { return a->name < b->name; });
   return r;
 }
 
-std::vector<Row> rows_of(const json& designs) {
+std::vector<Row> rows_of(const SearchOutcome& out) {
   std::vector<Row> rows;
-  for (std::size_t i = 0; i < designs.size(); ++i) rows.push_back(row_of(designs.at(i), i));
+  for (std::size_t i = 0; i < out.evaluations.size(); ++i) rows.push_back(row_of(out, i));
   return rows;
 }
+
+std::string status_name(CheckResult::Status s) { return io::name_of(io::kCheckStatuses, s); }
 
 double param(const Row& r, const std::string& name) {
   if (name == "n") return r.n;
@@ -51,8 +55,8 @@ double param(const Row& r, const std::string& name) {
 std::string design_text(const Row& r) {
   std::ostringstream s;
   s << "n=" << fmt(r.n) << ", material " << fmt(r.material) << ", R=" << fmt(r.R) << " m, r=" << fmt(r.r) << " m";
-  if (r.design.contains("H0")) s << ", H0=" << fmt(r.H0) << " m";
-  if (r.design.contains("part") && r.design.at("part").is_string()) s << " (part " << r.design.at("part").get<std::string>() << ")";
+  if (r.e->design.H0) s << ", H0=" << fmt(r.H0) << " m";
+  if (!r.e->design.part.empty()) s << " (part " << r.e->design.part << ")";
   return s.str();
 }
 
@@ -127,8 +131,8 @@ Marks marks_of(const json& results) {
 }
 
 double row_figure(const Row& r, const std::string& name) {
-  if (r.figures.contains(name) && r.figures.at(name).is_number()) return r.figures.at(name).get<double>();
-  return name == "A_w" ? r.A_w : name == "min_fJ" ? r.min_fJ : kNaN;
+  const FigureDef* f = find_figure(name);
+  return f ? f->value(*r.e) : kNaN;
 }
 
 }  // namespace springopt::report_detail

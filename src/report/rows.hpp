@@ -1,6 +1,5 @@
 // The report's reading of a results file (internal to springopt_report; not installed):
-// each design as a Row of the fields the figures and tables use (NaN where a field is
-// missing), the marked designs (selected, reference, runner-up, optimal set, front), and
+// each evaluated design as a Row of the fields the figures and tables use, the marked designs (selected, reference, runner-up, optimal set, front), and
 // the text that names a design, a parameter or the model options.
 #pragma once
 
@@ -10,26 +9,29 @@
 #include <vector>
 
 #include "format.hpp"
+#include "springopt/search.hpp"
 
 namespace springopt::report_detail {
 
 struct Row {
   std::size_t id = 0;
-  json design;
+  const Evaluation* e = nullptr;  ///< the design's evaluation (in the outcome the row was made from)
   double n = kNaN, material = kNaN, R = kNaN, r = kNaN, H0 = kNaN, E = kNaN, G = kNaN;
   double A_w = kNaN, A_w_error = kNaN, A_xy = kNaN, min_fJ = kNaN, fJ_y = kNaN, fJ_theta = kNaN;
   bool admissible = false;
   bool searched = true;  ///< a member of some stage (false: evaluated only as the reference)
   std::string admissible_text;  ///< verdict.hpp admissibility_text ("" before write_report fills it)
-  json checks;  ///< null when the design has none
-  json figures;  ///< the design's "figures" object (docs/FIGURES.md), empty in older files
+  /// The design's maker's checks sorted by name (empty when it carries none).
+  std::vector<const CheckResult*> checks;
 };
 
 
-/// Design `id` of the results' "designs" array.
-Row row_of(const json& d, std::size_t id);
-/// Every design of the "designs" array, ids by position.
-std::vector<Row> rows_of(const json& designs);
+/// Design `id` of the outcome (its evaluation and admissibility); the row points into `out`.
+Row row_of(const SearchOutcome& out, std::size_t id);
+/// Every design of the outcome, ids by position.
+std::vector<Row> rows_of(const SearchOutcome& out);
+/// "pass", "fail" or "not_evaluable".
+std::string status_name(CheckResult::Status s);
 /// The design parameter `name` (n, material, R, r, H0) of a row; NaN for another name.
 double param(const Row& r, const std::string& name);
 /// "n=…, material …, R=… m, r=… m" (with H0 and the part id when the design has them).
@@ -60,7 +62,7 @@ struct Marks {
 /// The marked designs of the results (selected, runner-up, reference, optimal set, front).
 Marks marks_of(const json& results);
 
-/// The value of figure `name` of a row: its "figures" entry, else the fields of old files.
+/// The value of figure `name` (figures.hpp) of a row; NaN for a name that is no figure.
 double row_figure(const Row& r, const std::string& name);
 
 }  // namespace springopt::report_detail

@@ -12,13 +12,15 @@ namespace springopt {
 
 using namespace report_detail;
 
-std::vector<std::string> varying_parameters(const json& designs, const std::vector<std::size_t>& ids) {
+namespace report_detail {
+
+std::vector<std::string> varying_parameters(const std::vector<Row>& rows, const std::vector<std::size_t>& ids) {
   std::vector<std::string> out;
   for (const char* p : {"n", "material", "R", "r", "H0"}) {
     std::set<double> values;
     for (std::size_t id : ids)
-      if (id < designs.size()) {
-        const double v = param(row_of(designs.at(id), id), p);
+      if (id < rows.size()) {
+        const double v = param(rows[id], p);
         if (std::isfinite(v)) values.insert(v);
       }
     if (values.size() > 1) out.push_back(p);
@@ -26,8 +28,8 @@ std::vector<std::string> varying_parameters(const json& designs, const std::vect
   return out;
 }
 
-std::vector<LineView> stage_views(const json& designs, const std::vector<std::size_t>& members) {
-  const std::vector<std::string> vary = varying_parameters(designs, members);
+std::vector<LineView> stage_views(const std::vector<Row>& rows, const std::vector<std::size_t>& members) {
+  const std::vector<std::string> vary = varying_parameters(rows, members);
   std::vector<std::vector<std::string>> groups;
   if (vary.size() <= 2) {
     if (!vary.empty()) groups.push_back(vary);
@@ -53,8 +55,8 @@ std::vector<LineView> stage_views(const json& designs, const std::vector<std::si
     // Group members by (line value, x value), keeping the best A_w and the best min f_J.
     std::map<double, std::map<double, LinePoint>> table;
     for (std::size_t id : members) {
-      if (id >= designs.size()) continue;
-      const Row r = row_of(designs.at(id), id);
+      if (id >= rows.size()) continue;
+      const Row& r = rows[id];
       const double lv = v.line.empty() ? 0.0 : param(r, v.line);
       const double xv = param(r, v.x);
       if (!std::isfinite(lv) || !std::isfinite(xv)) continue;
@@ -101,6 +103,16 @@ std::vector<LineView> stage_views(const json& designs, const std::vector<std::si
   return views;
 }
 
+}  // namespace report_detail
+
+std::vector<std::string> varying_parameters(const SearchOutcome& out, const std::vector<std::size_t>& ids) {
+  return report_detail::varying_parameters(rows_of(out), ids);
+}
+
+std::vector<LineView> stage_views(const SearchOutcome& out, const std::vector<std::size_t>& members) {
+  return report_detail::stage_views(rows_of(out), members);
+}
+
 }  // namespace springopt
 
 namespace springopt::report_detail {
@@ -123,7 +135,7 @@ std::vector<Fig> stage_figures(const json& results, const std::vector<Row>& rows
     const json& st = stages.at(si);
     const std::vector<std::size_t> members = ids_of(st.value("members", json::array()));
     const std::string name = st.value("name", "stage " + std::to_string(si + 1));
-    const std::vector<LineView> views = stage_views(results.at("designs"), members);
+    const std::vector<LineView> views = stage_views(rows, members);
     if (views.empty()) {
       notes->push_back("Stage \"" + name + "\": no parameter varies among its " + std::to_string(members.size()) +
                        " design(s); no line plot.");
@@ -200,7 +212,7 @@ std::vector<Fig> stage_figures(const json& results, const std::vector<Row>& rows
           sub1 += "; each point: the best " + fig_name + " over " + over;
         } else {
           // The parameters held fixed in this stage.
-          const std::vector<std::string> vary = varying_parameters(results.at("designs"), members);
+          const std::vector<std::string> vary = varying_parameters(rows, members);
           std::string fixed;
           if (!members.empty() && members.front() < rows.size())
             for (const char* p : {"n", "material", "R", "r", "H0"})
