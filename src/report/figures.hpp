@@ -39,7 +39,7 @@ std::vector<std::string> varying_parameters(const std::vector<Row>& rows, const 
 std::vector<LineView> stage_views(const std::vector<Row>& rows, const std::vector<std::size_t>& members);
 
 /// Per stage, A_w and min f_J against the varying parameters (stage_figures.cpp).
-std::vector<Fig> stage_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,
+std::vector<Fig> stage_figures(const json& results, const SearchOutcome& out, const std::vector<Row>& rows, const Marks& mk,
                                std::vector<std::string>* notes);
 
 struct DesignContext {

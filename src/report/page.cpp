@@ -70,6 +70,34 @@ std::string figure_html(const ReportFigure& f, int number) {
   return s.str();
 }
 
+/// The outcome a results document records: its evaluations and their admissibility, the
+/// stages, the final selection and the front (until the report takes the typed Results).
+SearchOutcome outcome_of(const json& results) {
+  SearchOutcome o;
+  for (const json& d : results.at("designs")) {
+    o.evaluations.push_back(evaluation_from_json(d));
+    o.admissible.push_back(d.value("admissible", false));
+  }
+  const json& stages = results.at("stages");
+  for (std::size_t si = 0; si < stages.size(); ++si) {
+    const json& st = stages.at(si);
+    StageOutcome s;
+    s.name = st.value("name", "stage " + std::to_string(si + 1));
+    s.members = ids_of(st.value("members", json::array()));
+    s.selection.selected = id_of(st.value("selected", json())).value_or(SelectionResult::npos);
+    s.selection.runner_up = id_of(st.value("runner_up", json()));
+    s.selection.optimal_set = ids_of(st.value("optimal_set", json::array()));
+    s.selection.explanation = st.value("explanation", std::string());
+    o.stages.push_back(s);
+  }
+  o.selected = id_of(results.at("selected"));
+  if (o.selected) o.explanation = results.at("selected").value("explanation", std::string("—"));
+  if (results.contains("runner_up")) o.runner_up = id_of(results.at("runner_up"));
+  o.optimal_set = ids_of(results.at("optimal_set"));
+  o.pareto_front = ids_of(results.value("pareto_front", json::array()));
+  return o;
+}
+
 const char* kCss =
     "body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222;line-height:1.4}"
     "h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}"
@@ -85,27 +113,21 @@ ReportOutcome write_report(const json& results, const DesignFigureData& dd, cons
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(dir_name);
   ReportOutcome out;
-  // The evaluations and their admissibility, read from the results' designs (until the
-  // report takes the typed Results).
-  SearchOutcome outcome;
-  for (const json& d : results.at("designs")) {
-    outcome.evaluations.push_back(evaluation_from_json(d));
-    outcome.admissible.push_back(d.value("admissible", false));
-  }
+  const SearchOutcome outcome = outcome_of(results);
   std::vector<Row> rows = rows_of(outcome);
   for (Row& r : rows) r.admissible_text = admissibility_text(results, results.at("designs").at(r.id));
   {
     std::set<std::size_t> members;
-    for (const json& st : results.at("stages"))
-      for (std::size_t id : ids_of(st.value("members", json::array()))) members.insert(id);
+    for (const StageOutcome& st : outcome.stages) members.insert(st.members.begin(), st.members.end());
     for (Row& r : rows) r.searched = members.count(r.id) > 0;
   }
-  const Marks mk = marks_of(results);
+  const json& ref_json = results.contains("reference") ? results.at("reference") : json();
+  const Marks mk = marks_of(outcome, id_of(ref_json), ref_json.is_object() ? ref_json.value("label", std::string("reference")) : "");
   for (const std::string& n : dd.problem_notes) out.notes.push_back(n);
 
   std::vector<Fig> figs;
   for (auto& f : pareto_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
-  for (auto& f : stage_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
+  for (auto& f : stage_figures(results, outcome, rows, mk, &out.notes)) figs.push_back(std::move(f));
   if (dd.problem_source) {
     struct Drawn {
       DesignContext dc;
@@ -209,7 +231,7 @@ ReportOutcome write_report(const json& results, const DesignFigureData& dd, cons
       << (std::isfinite(s.E) ? ", E/G = " + fmt(s.E / 1e9, 4) + "/" + fmt(s.G / 1e9, 4) + " GPa" : std::string()) << ".</p>\n"
       << table(kDesignHead, {design_cells(s)});
     if (std::isfinite(s.fJ_theta)) h << "<p>min f_J is reached at θ = " << fmt(s.fJ_theta, 5) << " rad, y = " << fmt(s.fJ_y, 5) << " m.</p>\n";
-    h << "<p>Explanation of the selection:</p>\n<pre>" << html(results.at("selected").value("explanation", std::string("—"))) << "</pre>\n";
+    h << "<p>Explanation of the selection:</p>\n<pre>" << html(outcome.explanation) << "</pre>\n";
     const std::string sheet = report_html::datasheet_table(results.at("designs").at(s.id));
     if (!sheet.empty()) h << "<h4>Spring data sheet of the selected design</h4>\n" << sheet;
   } else {
@@ -247,24 +269,23 @@ ReportOutcome write_report(const json& results, const DesignFigureData& dd, cons
 
   // Stages.
   h << "<h2 id=\"stages\">Stages</h2>\n";
-  const json& stages = results.at("stages");
-  for (std::size_t si = 0; si < stages.size(); ++si) {
-    const json& st = stages.at(si);
-    const std::vector<std::size_t> members = ids_of(st.value("members", json::array()));
+  for (std::size_t si = 0; si < outcome.stages.size(); ++si) {
+    const StageOutcome& st = outcome.stages[si];
+    const std::vector<std::size_t>& members = st.members;
     const std::vector<std::string> vary = varying_parameters(rows, members);
     std::string vs;
     for (const auto& v : vary) vs += (vs.empty() ? "" : ", ") + v;
-    h << "<h3>" << html(st.value("name", "stage " + std::to_string(si + 1))) << "</h3>\n";
-    const auto ssel = id_of(st.value("selected", json()));
-    const auto srun = id_of(st.value("runner_up", json()));
+    h << "<h3>" << html(st.name) << "</h3>\n";
+    const std::optional<std::size_t> ssel = selected_of(st.selection);
+    const auto srun = st.selection.runner_up;
     std::string opt;
-    for (std::size_t id : ids_of(st.value("optimal_set", json::array()))) opt += (opt.empty() ? "#" : ", #") + std::to_string(id);
+    for (std::size_t id : st.selection.optimal_set) opt += (opt.empty() ? "#" : ", #") + std::to_string(id);
     h << table({"", ""}, {{"designs", std::to_string(members.size())},
                           {"varying", vs.empty() ? "none" : vs},
                           {"selected", ssel && *ssel < rows.size() ? "#" + std::to_string(*ssel) + ": " + design_text(rows[*ssel]) : "none"},
                           {"runner-up", srun && *srun < rows.size() ? "#" + std::to_string(*srun) + ": " + design_text(rows[*srun]) : "none"},
                           {"optimal set", opt.empty() ? "none" : opt}});
-    h << "<pre>" << html(st.value("explanation", std::string())) << "</pre>\n";
+    h << "<pre>" << html(st.selection.explanation) << "</pre>\n";
     // Members: all of a small stage, the best 30 by A_w of a large one.
     std::vector<std::size_t> show;
     for (std::size_t id : members)

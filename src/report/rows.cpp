@@ -108,6 +108,12 @@ std::optional<std::size_t> id_of(const json& j) {
   return std::nullopt;
 }
 
+std::optional<std::size_t> selected_of(const SelectionResult& s) {
+  std::optional<std::size_t> id;
+  if (s.selected != SelectionResult::npos) id.emplace(s.selected);
+  return id;
+}
+
 std::vector<std::size_t> ids_of(const json& j) {
   std::vector<std::size_t> v;
   if (j.is_array())
@@ -116,17 +122,14 @@ std::vector<std::size_t> ids_of(const json& j) {
   return v;
 }
 
-Marks marks_of(const json& results) {
+Marks marks_of(const SearchOutcome& out, std::optional<std::size_t> reference, const std::string& reference_label) {
   Marks m;
-  m.selected = id_of(results.at("selected"));
-  if (results.contains("runner_up")) m.runner_up = id_of(results.at("runner_up"));
-  if (results.contains("reference") && results.at("reference").is_object()) {
-    m.reference = id_of(results.at("reference"));
-    m.reference_label = results.at("reference").value("label", std::string("reference"));
-    if (m.reference_label.empty()) m.reference_label = "reference";
-  }
-  m.optimal = ids_of(results.at("optimal_set"));
-  m.front = ids_of(results.value("pareto_front", json::array()));
+  m.selected = out.selected;
+  m.runner_up = out.runner_up;
+  m.reference = reference;
+  if (reference) m.reference_label = reference_label.empty() ? "reference" : reference_label;
+  m.optimal = out.optimal_set;
+  m.front = out.pareto_front;
   return m;
 }
 

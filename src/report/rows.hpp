@@ -50,6 +50,8 @@ std::string model_line(const json& results);
 std::string problem_name(const json& results);
 /// The id of a {"id": …} object or a bare id; nothing for anything else.
 std::optional<std::size_t> id_of(const json& j);
+/// The selected design of a selection; nothing when it has none.
+std::optional<std::size_t> selected_of(const SelectionResult& s);
 /// The ids of an array (entries that are not ids are skipped).
 std::vector<std::size_t> ids_of(const json& j);
 
@@ -59,8 +61,9 @@ struct Marks {
   std::string reference_label = "reference";
 };
 
-/// The marked designs of the results (selected, runner-up, reference, optimal set, front).
-Marks marks_of(const json& results);
+/// The marked designs of an outcome (selected, runner-up, optimal set, front) and its
+/// reference design (with its label; "" gives "reference").
+Marks marks_of(const SearchOutcome& out, std::optional<std::size_t> reference, const std::string& reference_label);
 
 /// The value of figure `name` (figures.hpp) of a row; NaN for a name that is no figure.
 double row_figure(const Row& r, const std::string& name);

@@ -122,26 +122,26 @@ std::string stem_word(const std::string& p) { return p == "H0" ? "H0" : p; }
 
 }  // namespace
 
-std::vector<Fig> stage_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,
+std::vector<Fig> stage_figures(const json& results, const SearchOutcome& out, const std::vector<Row>& rows, const Marks& mk,
                                std::vector<std::string>* notes) {
   std::vector<Fig> figs;
-  const json& stages = results.at("stages");
-  if (!stages.is_array() || stages.empty()) {
+  const std::vector<StageOutcome>& stages = out.stages;
+  if (stages.empty()) {
     notes->push_back("Stage figures: omitted, the results have no stages.");
     return figs;
   }
   const bool staged = results.contains("search") && results.at("search").value("method", std::string()) == "staged";
   for (std::size_t si = 0; si < stages.size(); ++si) {
-    const json& st = stages.at(si);
-    const std::vector<std::size_t> members = ids_of(st.value("members", json::array()));
-    const std::string name = st.value("name", "stage " + std::to_string(si + 1));
+    const StageOutcome& st = stages[si];
+    const std::vector<std::size_t>& members = st.members;
+    const std::string& name = st.name;
     const std::vector<LineView> views = stage_views(rows, members);
     if (views.empty()) {
       notes->push_back("Stage \"" + name + "\": no parameter varies among its " + std::to_string(members.size()) +
                        " design(s); no line plot.");
       continue;
     }
-    const std::optional<std::size_t> stage_sel = id_of(st.value("selected", json()));
+    const std::optional<std::size_t> stage_sel = selected_of(st.selection);
     for (const LineView& v : views) {
       const std::string base = "stage" + std::to_string(si + 1) + "-" + stem_word(v.x) + (v.line.empty() ? "" : "-" + stem_word(v.line));
       const std::string datafile = base + ".dat";
