@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "springopt/io/load.hpp"
 #include "springopt/design_maps.hpp"
 #include "springopt/joint.hpp"
 #include "springopt/problem.hpp"
