@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "springopt/figures.hpp"
+#include "springopt/results.hpp"
 #include "springopt/enum_names.hpp"
 #include "springopt/manufacturing.hpp"
 #include "springopt/types.hpp"

@@ -11,6 +11,7 @@
 #include "front_table.hpp"
 #include "gnuplot.hpp"
 #include "html.hpp"
+#include "springopt/io/evaluation.hpp"
 #include "springopt/verdict.hpp"
 
 namespace springopt {
@@ -37,11 +38,7 @@ std::string margin_table(const json& results, const json& other, const std::vect
   // A lexicographic rule's criteria; a front rule's objectives (it has no criteria).
   json by = results.value("selection_rule", json::object()).value("criteria", json::array());
   if (by.empty()) by = results.value("objectives", json::array());
-  auto value = [&](const Row& r, const std::string& fig) {
-    if (fig == "A_w") return r.A_w;
-    if (fig == "min_fJ") return r.min_fJ;
-    return num(r.figures, fig.c_str());
-  };
+  auto value = [&](const Row& r, const std::string& fig) { return row_figure(r, fig); };
   for (const json& c : by) {
     const std::string fig = c.value("figure", std::string("?"));
     const double sel = value(rows[*mk.selected], fig);
@@ -88,20 +85,21 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(dir_name);
   ReportOutcome out;
-  std::vector<Row> rows = rows_of(results.at("designs"));
+  const SearchOutcome& outcome = typed.outcome;
+  std::vector<Row> rows = rows_of(outcome);
   for (Row& r : rows) r.admissible_text = admissibility_text(typed, r.id);
   {
     std::set<std::size_t> members;
-    for (const json& st : results.at("stages"))
-      for (std::size_t id : ids_of(st.value("members", json::array()))) members.insert(id);
+    for (const StageOutcome& st : outcome.stages) members.insert(st.members.begin(), st.members.end());
     for (Row& r : rows) r.searched = members.count(r.id) > 0;
   }
-  const Marks mk = marks_of(results);
+  const json& ref_json = results.contains("reference") ? results.at("reference") : json();
+  const Marks mk = marks_of(outcome, id_of(ref_json), ref_json.is_object() ? ref_json.value("label", std::string("reference")) : "");
   for (const std::string& n : dd.problem_notes) out.notes.push_back(n);
 
   std::vector<Fig> figs;
   for (auto& f : pareto_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
-  for (auto& f : stage_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
+  for (auto& f : stage_figures(results, outcome, rows, mk, &out.notes)) figs.push_back(std::move(f));
   if (dd.problem_source) {
     struct Drawn {
       DesignContext dc;
@@ -205,7 +203,7 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
       << (std::isfinite(s.E) ? ", E/G = " + fmt(s.E / 1e9, 4) + "/" + fmt(s.G / 1e9, 4) + " GPa" : std::string()) << ".</p>\n"
       << table(kDesignHead, {design_cells(s)});
     if (std::isfinite(s.fJ_theta)) h << "<p>min f_J is reached at θ = " << fmt(s.fJ_theta, 5) << " rad, y = " << fmt(s.fJ_y, 5) << " m.</p>\n";
-    h << "<p>Explanation of the selection:</p>\n<pre>" << html(results.at("selected").value("explanation", std::string("—"))) << "</pre>\n";
+    h << "<p>Explanation of the selection:</p>\n<pre>" << html(outcome.explanation) << "</pre>\n";
     const std::string sheet = report_html::datasheet_table(results.at("designs").at(s.id));
     if (!sheet.empty()) h << "<h4>Spring data sheet of the selected design</h4>\n" << sheet;
   } else {
@@ -243,24 +241,23 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
 
   // Stages.
   h << "<h2 id=\"stages\">Stages</h2>\n";
-  const json& stages = results.at("stages");
-  for (std::size_t si = 0; si < stages.size(); ++si) {
-    const json& st = stages.at(si);
-    const std::vector<std::size_t> members = ids_of(st.value("members", json::array()));
-    const std::vector<std::string> vary = varying_parameters(results.at("designs"), members);
+  for (std::size_t si = 0; si < outcome.stages.size(); ++si) {
+    const StageOutcome& st = outcome.stages[si];
+    const std::vector<std::size_t>& members = st.members;
+    const std::vector<std::string> vary = varying_parameters(rows, members);
     std::string vs;
     for (const auto& v : vary) vs += (vs.empty() ? "" : ", ") + v;
-    h << "<h3>" << html(st.value("name", "stage " + std::to_string(si + 1))) << "</h3>\n";
-    const auto ssel = id_of(st.value("selected", json()));
-    const auto srun = id_of(st.value("runner_up", json()));
+    h << "<h3>" << html(st.name) << "</h3>\n";
+    const std::optional<std::size_t> ssel = selected_of(st.selection);
+    const auto srun = st.selection.runner_up;
     std::string opt;
-    for (std::size_t id : ids_of(st.value("optimal_set", json::array()))) opt += (opt.empty() ? "#" : ", #") + std::to_string(id);
+    for (std::size_t id : st.selection.optimal_set) opt += (opt.empty() ? "#" : ", #") + std::to_string(id);
     h << table({"", ""}, {{"designs", std::to_string(members.size())},
                           {"varying", vs.empty() ? "none" : vs},
                           {"selected", ssel && *ssel < rows.size() ? "#" + std::to_string(*ssel) + ": " + design_text(rows[*ssel]) : "none"},
                           {"runner-up", srun && *srun < rows.size() ? "#" + std::to_string(*srun) + ": " + design_text(rows[*srun]) : "none"},
                           {"optimal set", opt.empty() ? "none" : opt}});
-    h << "<pre>" << html(st.value("explanation", std::string())) << "</pre>\n";
+    h << "<pre>" << html(st.selection.explanation) << "</pre>\n";
     // Members: all of a small stage, the best 30 by A_w of a large one.
     std::vector<std::size_t> show;
     for (std::size_t id : members)
@@ -300,21 +297,17 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
 
   h << "<h2 id=\"checks\">Manufacturability checks</h2>\n";
   bool any_checks = false;
-  for (const Row& r : rows) any_checks = any_checks || !r.checks.is_null();
+  for (const Row& r : rows) any_checks = any_checks || !r.checks.empty();
   if (!any_checks) {
     h << "<p class=\"note\">The designs in this results file carry no manufacturability checks (no \"checks\" object per "
          "design), so there is no checks figure.</p>\n";
   } else {
     section_figs("checks");
-    if (mk.selected && *mk.selected < rows.size() && !rows[*mk.selected].checks.is_null()) {
+    if (mk.selected && *mk.selected < rows.size() && !rows[*mk.selected].checks.empty()) {
       std::vector<std::vector<std::string>> body;
-      const json& cs = rows[*mk.selected].checks;
-      for (auto it = cs.begin(); it != cs.end(); ++it) {
-        const json& c = it.value();
-        body.push_back({it.key(), human(num(c, "value"), 5), c.value("relation", std::string("")), human(num(c, "limit"), 5),
-                        c.is_object() ? c.value("unit", std::string("")) : "", c.is_object() ? c.value("status", std::string("?")) : "?",
-                        c.is_object() && c.value("advisory", false) ? "advisory" : "", c.is_object() ? c.value("basis", std::string("")) : ""});
-      }
+      for (const CheckResult* c : rows[*mk.selected].checks)
+        body.push_back({c->name, human(c->value, 5), c->relation, human(c->limit, 5), c->unit, status_name(c->status),
+                        c->advisory ? "advisory" : "", c->basis});
       h << "<h3>Checks of the selected design</h3>\n" << table({"check", "value", "relation", "limit", "unit", "status", "", "basis"}, body);
     } else {
       h << "<p class=\"note\">The selected design carries no checks.</p>\n";

@@ -12,13 +12,15 @@ namespace springopt {
 
 using namespace report_detail;
 
-std::vector<std::string> varying_parameters(const json& designs, const std::vector<std::size_t>& ids) {
+namespace report_detail {
+
+std::vector<std::string> varying_parameters(const std::vector<Row>& rows, const std::vector<std::size_t>& ids) {
   std::vector<std::string> out;
   for (const char* p : {"n", "material", "R", "r", "H0"}) {
     std::set<double> values;
     for (std::size_t id : ids)
-      if (id < designs.size()) {
-        const double v = param(row_of(designs.at(id), id), p);
+      if (id < rows.size()) {
+        const double v = param(rows[id], p);
         if (std::isfinite(v)) values.insert(v);
       }
     if (values.size() > 1) out.push_back(p);
@@ -26,8 +28,8 @@ std::vector<std::string> varying_parameters(const json& designs, const std::vect
   return out;
 }
 
-std::vector<LineView> stage_views(const json& designs, const std::vector<std::size_t>& members) {
-  const std::vector<std::string> vary = varying_parameters(designs, members);
+std::vector<LineView> stage_views(const std::vector<Row>& rows, const std::vector<std::size_t>& members) {
+  const std::vector<std::string> vary = varying_parameters(rows, members);
   std::vector<std::vector<std::string>> groups;
   if (vary.size() <= 2) {
     if (!vary.empty()) groups.push_back(vary);
@@ -53,8 +55,8 @@ std::vector<LineView> stage_views(const json& designs, const std::vector<std::si
     // Group members by (line value, x value), keeping the best A_w and the best min f_J.
     std::map<double, std::map<double, LinePoint>> table;
     for (std::size_t id : members) {
-      if (id >= designs.size()) continue;
-      const Row r = row_of(designs.at(id), id);
+      if (id >= rows.size()) continue;
+      const Row& r = rows[id];
       const double lv = v.line.empty() ? 0.0 : param(r, v.line);
       const double xv = param(r, v.x);
       if (!std::isfinite(lv) || !std::isfinite(xv)) continue;
@@ -101,6 +103,16 @@ std::vector<LineView> stage_views(const json& designs, const std::vector<std::si
   return views;
 }
 
+}  // namespace report_detail
+
+std::vector<std::string> varying_parameters(const SearchOutcome& out, const std::vector<std::size_t>& ids) {
+  return report_detail::varying_parameters(rows_of(out), ids);
+}
+
+std::vector<LineView> stage_views(const SearchOutcome& out, const std::vector<std::size_t>& members) {
+  return report_detail::stage_views(rows_of(out), members);
+}
+
 }  // namespace springopt
 
 namespace springopt::report_detail {
@@ -110,26 +122,26 @@ std::string stem_word(const std::string& p) { return p == "H0" ? "H0" : p; }
 
 }  // namespace
 
-std::vector<Fig> stage_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,
+std::vector<Fig> stage_figures(const json& results, const SearchOutcome& out, const std::vector<Row>& rows, const Marks& mk,
                                std::vector<std::string>* notes) {
   std::vector<Fig> figs;
-  const json& stages = results.at("stages");
-  if (!stages.is_array() || stages.empty()) {
+  const std::vector<StageOutcome>& stages = out.stages;
+  if (stages.empty()) {
     notes->push_back("Stage figures: omitted, the results have no stages.");
     return figs;
   }
   const bool staged = results.contains("search") && results.at("search").value("method", std::string()) == "staged";
   for (std::size_t si = 0; si < stages.size(); ++si) {
-    const json& st = stages.at(si);
-    const std::vector<std::size_t> members = ids_of(st.value("members", json::array()));
-    const std::string name = st.value("name", "stage " + std::to_string(si + 1));
-    const std::vector<LineView> views = stage_views(results.at("designs"), members);
+    const StageOutcome& st = stages[si];
+    const std::vector<std::size_t>& members = st.members;
+    const std::string& name = st.name;
+    const std::vector<LineView> views = stage_views(rows, members);
     if (views.empty()) {
       notes->push_back("Stage \"" + name + "\": no parameter varies among its " + std::to_string(members.size()) +
                        " design(s); no line plot.");
       continue;
     }
-    const std::optional<std::size_t> stage_sel = id_of(st.value("selected", json()));
+    const std::optional<std::size_t> stage_sel = selected_of(st.selection);
     for (const LineView& v : views) {
       const std::string base = "stage" + std::to_string(si + 1) + "-" + stem_word(v.x) + (v.line.empty() ? "" : "-" + stem_word(v.line));
       const std::string datafile = base + ".dat";
@@ -200,7 +212,7 @@ std::vector<Fig> stage_figures(const json& results, const std::vector<Row>& rows
           sub1 += "; each point: the best " + fig_name + " over " + over;
         } else {
           // The parameters held fixed in this stage.
-          const std::vector<std::string> vary = varying_parameters(results.at("designs"), members);
+          const std::vector<std::string> vary = varying_parameters(rows, members);
           std::string fixed;
           if (!members.empty() && members.front() < rows.size())
             for (const char* p : {"n", "material", "R", "r", "H0"})
