@@ -93,6 +93,13 @@ std::vector<Exclusion> exclusions(const SearchSpec& s, const Evaluation& e) {
   std::vector<Exclusion> out;
   for (const FigureConstraint& c : s.constraints) {
     if (!c.check.empty()) {
+      if (c.check != "all" && !find_check(e, c.check)) {  // read back from a file that records no checks
+        CheckResult missing;
+        missing.name = c.check;
+        missing.status = CheckResult::Status::not_evaluable;
+        out.push_back(of_check(missing, c.is_default ? "default_check" : "check", c.source));
+        continue;
+      }
       for (const CheckResult* r : checks_of(c, e))
         if (r->status != CheckResult::Status::pass)
           out.push_back(of_check(*r, c.is_default ? "default_check" : "check", c.source));

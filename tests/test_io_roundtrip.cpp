@@ -12,6 +12,9 @@
 
 #include "springopt/evaluate.hpp"
 #include "springopt/io/values.hpp"
+#include "springopt/io/load.hpp"
+#include "springopt/io/problem.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/problem.hpp"
 
 namespace springopt {
@@ -179,4 +182,47 @@ TEST(IoRoundTrip, EvaluationAndWorkspaceLoads) {
 }
 
 }  // namespace
+// ---- Results: to_json and results_from_json --------------------------------------------
+
+namespace {
+
+// A small study of a shipped problem (coarse model) with its reference design, written.
+json small_results_document(const std::string& name, const nlohmann::json& search, bool full_detail) {
+  const std::string file = std::string(SPRINGOPT_SOURCE_DIR) + "/problems/" + name;
+  json doc = problem_document(load_problem(file));
+  doc["model"]["workspace"] = {{"ny", 8}, {"ntheta", 4}, {"area_rel_tol", 0.01}, {"max_depth", 3}};
+  doc["search"] = search;
+  Problem p = parse_problem(doc, file, std::string(SPRINGOPT_SOURCE_DIR) + "/problems");
+  p.file = file;
+  RunOptions o;
+  o.threads = 1;
+  o.full_detail = full_detail;
+  return to_json(run_study(p, parse_search(p), o));
+}
+
+}  // namespace
+
+// Bugs caught: a field the reader drops or misreads (a stage's tied sets, a reference flag,
+// the crowding's "inf", a compact row's figures, the NLopt record, the screening counts),
+// since every part of the document is written again from what was read.
+TEST(IoRoundTrip, ResultsReadBackWriteTheSameDocument) {
+  const json product = {{"space", {{"kind", "product"},
+                                   {"series", {{"n", {5, 10}}, {"material", {1, 4}}, {"R", {0.015, 0.02}}, {"r", {0.001, 0.0015}}}}}},
+                        {"method", "enumerate"}};
+  const json staged = {{"space", {{"kind", "product"},
+                                  {"series", {{"n", {5, 10}}, {"material", {1, 4}}, {"R", {0.015, 0.02}}, {"r", {0.001, 0.0015}}}}}},
+                       {"method", "staged"},
+                       {"stages", {{{"name", "n and material"}, {"vary", {"n", "material"}}, {"fixed", {{"R", 0.015}, {"r", 0.0015}}}},
+                                   {{"name", "R and r"}, {"vary", {"R", "r"}}}}}};
+  // The staged search as the paper ran it (default constraints off: with them on, no design
+  // of its first stage is admissible on this small product).
+  for (const auto& [search, full] : {std::pair{product, false}, std::pair{product, true}, std::pair{staged, false}}) {
+    const json written = small_results_document(search == staged ? "zhang2020-as-published.json" : "zhang2020.json", search, full);
+    const Results back = results_from_json(written, "memory.json");
+    ASSERT_TRUE(back.problem.has_value());
+    EXPECT_EQ(back.outcome.evaluations.size(), written.at("designs").size());
+    EXPECT_TRUE(to_json(back) == written) << search.at("method") << (full ? " full detail" : " compact rows");
+  }
+}
+
 }  // namespace springopt

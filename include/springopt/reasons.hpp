@@ -32,7 +32,9 @@ struct Exclusion {
 };
 
 /// Every constraint of `s` that `e` fails, in the order of s.constraints; for a check
-/// constraint "all", one entry per failing non-advisory check. Empty = admissible.
+/// constraint "all", one entry per failing non-advisory check. A named check that `e` does
+/// not hold (an evaluation read back from a file that records no checks) is not
+/// evaluable, so it fails: it cannot be certified. Empty = admissible.
 std::vector<Exclusion> exclusions(const SearchSpec& s, const Evaluation& e);
 
 /// The failing maker's checks that are not constraints of `s` (advisory checks, or checks
