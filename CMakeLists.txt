@@ -41,6 +41,7 @@ add_library(springopt_lib
   src/stiffness_index.cpp
   src/joint.cpp
   src/workspace.cpp
+  src/workspace_names.cpp
   src/refinement_limits.cpp
   src/material.cpp
   src/problem.cpp

@@ -13,9 +13,18 @@ using namespace springopt;
 static void BM_CompliancePartsClosedForm(benchmark::State& st) {
   const Pose p{0.06, -0.6};
   const Vec2 end(-(p.y - 0.025) * std::tan(p.theta), p.y);
-  for (auto _ : st) benchmark::DoNotOptimize(compliance_parts(static_cast<int>(st.range(0)), 0.015, p, end));
+  PoseScratch scratch;  // holds (n, θ) fixed, as a section of the workspace scan does
+  for (auto _ : st) benchmark::DoNotOptimize(compliance_parts(static_cast<int>(st.range(0)), 0.015, p, end, scratch));
 }
 BENCHMARK(BM_CompliancePartsClosedForm)->Arg(5)->Arg(10)->Arg(25);
+
+// The same without a scratch: the coil sums of (n, θ) recomputed at every call.
+static void BM_CompliancePartsFreshScratch(benchmark::State& st) {
+  const Pose p{0.06, -0.6};
+  const Vec2 end(-(p.y - 0.025) * std::tan(p.theta), p.y);
+  for (auto _ : st) benchmark::DoNotOptimize(compliance_parts(static_cast<int>(st.range(0)), 0.015, p, end));
+}
+BENCHMARK(BM_CompliancePartsFreshScratch)->Arg(10);
 
 static void BM_CompliancePartsQuadrature(benchmark::State& st) {
   const Pose p{0.06, -0.6};
@@ -27,14 +36,16 @@ BENCHMARK(BM_CompliancePartsQuadrature);
 static void BM_PoseFeasibility(benchmark::State& st) {
   const Joint j = springopt::testing::paper_joint();
   const Spring s = springopt::testing::paper_choice();
-  for (auto _ : st) benchmark::DoNotOptimize(evaluate_pose(j, s, {}, Pose{0.06, -0.6}, false));
+  PoseScratch scratch;
+  for (auto _ : st) benchmark::DoNotOptimize(evaluate_pose(j, s, {}, Pose{0.06, -0.6}, false, scratch));
 }
 BENCHMARK(BM_PoseFeasibility);
 
 static void BM_PoseWithStiffness(benchmark::State& st) {
   const Joint j = springopt::testing::paper_joint();
   const Spring s = springopt::testing::paper_choice();
-  for (auto _ : st) benchmark::DoNotOptimize(evaluate_pose(j, s, {}, Pose{0.06, -0.6}, true));
+  PoseScratch scratch;
+  for (auto _ : st) benchmark::DoNotOptimize(evaluate_pose(j, s, {}, Pose{0.06, -0.6}, true, scratch));
 }
 BENCHMARK(BM_PoseWithStiffness);
 

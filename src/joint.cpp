@@ -1,7 +1,5 @@
 #include "springopt/joint.hpp"
 
-#include "springopt/detail/angle_trig.hpp"
-
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
@@ -17,14 +15,14 @@ constexpr double kSingularRelDet = 1e-12;
 
 }  // namespace
 
-double platform_x(const JointGeometry& g, Pose p) { return -(p.y - g.d) * detail::angle_trig(p.theta).t; }
+double platform_x(const JointGeometry& g, Pose p) { return -(p.y - g.d) * std::tan(p.theta); }
 
-Kinematics kinematics(const JointGeometry& g, Pose p) {
+Kinematics kinematics(const JointGeometry& g, Pose p, PoseScratch& scratch) {
   Kinematics k;
   k.pose = p;
-  k.x = platform_x(g, p);
-  const detail::AngleTrig& tr = detail::angle_trig(p.theta);
+  const detail::AngleTrig& tr = scratch.trig(p.theta);
   const double c = tr.c, s = tr.s, t = tr.t;
+  k.x = -(p.y - g.d) * t;  // platform_x
   const double sec2 = 1.0 + t * t;
   k.L[0] = Vec2(k.x - g.b * c + g.a, p.y - g.b * s);
   k.L[1] = Vec2(k.x + g.b * c - g.a, p.y + g.b * s);
@@ -42,6 +40,11 @@ Kinematics kinematics(const JointGeometry& g, Pose p) {
   return k;
 }
 
+Kinematics kinematics(const JointGeometry& g, Pose p) {
+  PoseScratch scratch;
+  return kinematics(g, p, scratch);
+}
+
 Mat2 inverse_jacobian(const Kinematics& k) {
   Mat2 out;
   out.row(0) = k.A.row(0) / k.l[0];
@@ -49,8 +52,8 @@ Mat2 inverse_jacobian(const Kinematics& k) {
   return out;
 }
 
-Mat32 structure_matrix(const JointGeometry& g, const Kinematics& k) {
-  const detail::AngleTrig& tr = detail::angle_trig(k.pose.theta);
+Mat32 structure_matrix(const JointGeometry& g, const Kinematics& k, PoseScratch& scratch) {
+  const detail::AngleTrig& tr = scratch.trig(k.pose.theta);
   const Vec2 dir(tr.c, tr.s);
   const std::array<Vec2, 2> rho = {-g.b * dir, g.b * dir};
   Mat32 S;
@@ -59,9 +62,9 @@ Mat32 structure_matrix(const JointGeometry& g, const Kinematics& k) {
   return S;
 }
 
-StructureDerivatives structure_matrix_derivatives(const JointGeometry& g, const Kinematics& k) {
-  const double th = k.pose.theta;
-  const detail::AngleTrig& tr = detail::angle_trig(th);
+StructureDerivatives structure_matrix_derivatives(const JointGeometry& g, const Kinematics& k,
+                                                  PoseScratch& scratch) {
+  const detail::AngleTrig& tr = scratch.trig(k.pose.theta);
   const double c = tr.c, s = tr.s, t = tr.t;
   const double x_theta = -(k.pose.y - g.d) * (1.0 + t * t);  // dx/dθ
   const Vec2 dir(c, s), ddir(-s, c);
@@ -83,6 +86,16 @@ StructureDerivatives structure_matrix_derivatives(const JointGeometry& g, const 
   return out;
 }
 
+Mat32 structure_matrix(const JointGeometry& g, const Kinematics& k) {
+  PoseScratch scratch;
+  return structure_matrix(g, k, scratch);
+}
+
+StructureDerivatives structure_matrix_derivatives(const JointGeometry& g, const Kinematics& k) {
+  PoseScratch scratch;
+  return structure_matrix_derivatives(g, k, scratch);
+}
+
 Vec2 cable_tensions(const Kinematics& k, const Vec2& Q) {
   // A⁻ᵀ Q by the 2×2 adjugate; then scale by B.
   const Mat2& A = k.A;
@@ -92,15 +105,20 @@ Vec2 cable_tensions(const Kinematics& k, const Vec2& Q) {
   return Vec2(k.l[0] * lam.x(), k.l[1] * lam.y());
 }
 
-Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& w) {
-  const Mat32 P = displacement_map(p, d);
+Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& w, PoseScratch& scratch) {
+  const Mat32 P = displacement_map(p, d, scratch);
   const Vec3 w_yxm(w.y(), w.x(), w.z());
   return P.transpose() * (w_yxm - f_spring);
 }
 
-Mat32 joint_stiffness(const Joint& j, const Kinematics& k, const Vec2& T) {
-  const Mat32 S = structure_matrix(j.geometry, k);
-  const StructureDerivatives dS = structure_matrix_derivatives(j.geometry, k);
+Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& w) {
+  PoseScratch scratch;
+  return generalised_load(p, d, f_spring, w, scratch);
+}
+
+Mat32 joint_stiffness(const Joint& j, const Kinematics& k, const Vec2& T, PoseScratch& scratch) {
+  const Mat32 S = structure_matrix(j.geometry, k, scratch);
+  const StructureDerivatives dS = structure_matrix_derivatives(j.geometry, k, scratch);
   const double eac = j.cable.E_c * j.cable.A_c;
   const Vec2 kl(eac / (k.l[0] + j.cable.l_cw), eac / (k.l[1] + j.cable.l_cw));
   Mat32 KJ;
@@ -110,25 +128,36 @@ Mat32 joint_stiffness(const Joint& j, const Kinematics& k, const Vec2& T) {
   return KJ;
 }
 
+Mat32 joint_stiffness(const Joint& j, const Kinematics& k, const Vec2& T) {
+  PoseScratch scratch;
+  return joint_stiffness(j, k, T, scratch);
+}
+
 PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions& opt, Pose p,
-                            bool with_joint_stiffness) {
+                            bool with_joint_stiffness, PoseScratch& scratch) {
   PoseMechanics out;
-  out.kin = kinematics(j.geometry, p);
+  out.kin = kinematics(j.geometry, p, scratch);
   const Vec2 end(out.kin.x, p.y);
-  out.Kp = compliance(s, p, end, opt).inverse();
-  out.f = out.Kp * spring_displacement(p, s.H0, j.geometry.d, opt.dx_form);
+  out.Kp = compliance(s, p, end, opt, scratch).inverse();
+  out.f = out.Kp * spring_displacement(p, s.H0, j.geometry.d, opt.dx_form, scratch);
   if (with_joint_stiffness) {
-    out.K = out.Kp * displacement_map(p, j.geometry.d);
+    out.K = out.Kp * displacement_map(p, j.geometry.d, scratch);
     out.spring = homogenised_index(out.K);
   }
   if (out.kin.singular) return out;
-  out.T = cable_tensions(out.kin, generalised_load(p, j.geometry.d, out.f, j.external_wrench));
+  out.T = cable_tensions(out.kin, generalised_load(p, j.geometry.d, out.f, j.external_wrench, scratch));
   if (with_joint_stiffness) {
-    out.KJ = joint_stiffness(j, out.kin, out.T);
+    out.KJ = joint_stiffness(j, out.kin, out.T, scratch);
     out.joint = homogenised_index(out.KJ);
     out.has_joint_stiffness = true;
   }
   return out;
+}
+
+PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions& opt, Pose p,
+                            bool with_joint_stiffness) {
+  PoseScratch scratch;
+  return evaluate_pose(j, s, opt, p, with_joint_stiffness, scratch);
 }
 
 }  // namespace springopt

@@ -2,12 +2,9 @@
 
 #include "springopt/bounds.hpp"
 
-#include "springopt/detail/angle_trig.hpp"
-
 #include <gsl/gsl_integration.h>
 
 #include <cmath>
-#include <limits>
 #include <array>
 #include <memory>
 #include <vector>
@@ -40,10 +37,11 @@ CoilFrame coil_frame(int k, double n, Pose pose) {
   return {Vec2(-pose.y * 2.0 * half * half / st, pose.y * std::sin(phi) / st), phi};
 }
 
-// Pitch per radian of α: s = p/(2π), p = arc length / n = y θ / (n sin θ).
-double pitch_per_radian(double n, Pose pose) {
+// Pitch per radian of α: s = p/(2π), p = arc length / n = y θ / (n sin θ). `sin_theta` is sin θ
+// (unused below kStraightTheta).
+double pitch_per_radian(double n, Pose pose, double sin_theta) {
   const double t = pose.theta;
-  const double ratio = std::abs(t) < kStraightTheta ? 1.0 + t * t / 6.0 : t / detail::angle_trig(t).s;
+  const double ratio = std::abs(t) < kStraightTheta ? 1.0 + t * t / 6.0 : t / sin_theta;
   return pose.y * ratio / (2.0 * kPi * n);
 }
 
@@ -72,64 +70,58 @@ double coil_span(double n, int k) {
 double second_moment(double r) { return kPi * (r * r) * (r * r) / 4.0; }
 double polar_moment(double r) { return kPi * (r * r) * (r * r) / 2.0; }
 
-namespace {
-
 // Sums over the coils that depend on (n, θ) only. With C_k = y ĉ_k (the arc scales with
 // y at fixed θ) and (s_k, c_k) = (sin φ_k, cos φ_k), every coil sum of the closed form
 // is a combination of these, so a pose costs O(1) once they are known for its θ.
-struct CoilSums {
-  double n = -1;
-  double theta = std::numeric_limits<double>::quiet_NaN();
-  double A1 = 0, A2 = 0, A11 = 0, A22 = 0, A12 = 0;  // Σĉx, Σĉy, Σĉx², Σĉy², Σĉxĉy
-  double S1 = 0, C1 = 0, S2 = 0, C2 = 0, SC = 0;     // Σs, Σc, Σs², Σc², Σsc
-  double Bxs = 0, Bxc = 0, Bys = 0, Byc = 0;         // Σĉx s, Σĉx c, Σĉy s, Σĉy c
+struct PoseScratch::Coils {
+  struct Sums {
+    double A1 = 0, A2 = 0, A11 = 0, A22 = 0, A12 = 0;  // Σĉx, Σĉy, Σĉx², Σĉy², Σĉxĉy
+    double S1 = 0, C1 = 0, S2 = 0, C2 = 0, SC = 0;     // Σs, Σc, Σs², Σc², Σsc
+    double Bxs = 0, Bxc = 0, Bys = 0, Byc = 0;         // Σĉx s, Σĉx c, Σĉy s, Σĉy c
+  };
+  bool filled = false;  // the entry below belongs to the key (n, theta)
+  double n = 0.0, theta = 0.0;
+  // Unit-height frames (ĉ_k = C_k / y, sin φ_k, cos φ_k) of every coil segment, the partial
+  // last coil included (coil_count(n) of them).
+  std::vector<std::array<double, 4>> frames;
+  Sums sums;  // over the whole coils k = 0 … N−1 only (the partial coil has its own integrals)
 };
 
-// Unit-height coil frames (ĉ_k = C_k / y, sin φ_k, cos φ_k) of the last (n, θ), per thread.
-struct UnitFrames {
-  double n = -1;
-  double theta = std::numeric_limits<double>::quiet_NaN();
-  std::vector<std::array<double, 4>> f;  // ĉx, ĉy, sin φ, cos φ
-};
+PoseScratch::PoseScratch() = default;
+PoseScratch::~PoseScratch() = default;
+PoseScratch::PoseScratch(PoseScratch&&) noexcept = default;
+PoseScratch& PoseScratch::operator=(PoseScratch&&) noexcept = default;
 
-// Frames of every coil segment, the partial last coil included (coil_count(n) of them).
-const UnitFrames& cached_unit_frames(double n, double theta) {
-  thread_local UnitFrames last;
-  if (last.n == n && last.theta == theta) return last;
-  last.n = n;
-  last.theta = theta;
-  const int count = coil_count(n);
-  last.f.resize(static_cast<std::size_t>(count));
+PoseScratch::Coils& PoseScratch::coils() {
+  if (!coils_) coils_ = std::make_unique<Coils>();
+  return *coils_;
+}
+
+namespace {
+
+// The frames and sums of (n, θ), from the scratch when its entry has that key.
+const PoseScratch::Coils& coils_of(double n, double theta, PoseScratch& scratch) {
+  PoseScratch::Coils& c = scratch.coils();
+  if (c.filled && detail::same_bits(c.n, n) && detail::same_bits(c.theta, theta)) return c;
+  c.filled = false;  // stays so if whole_coils throws
+  const int count = coil_count(n), N = whole_coils(n);
+  c.frames.resize(static_cast<std::size_t>(count));
   const Pose unit{1.0, theta};
   for (int k = 0; k < count; ++k) {
     const CoilFrame fr = coil_frame(k, n, unit);
-    last.f[k] = {fr.origin.x(), fr.origin.y(), std::sin(fr.phi), std::cos(fr.phi)};
+    c.frames[k] = {fr.origin.x(), fr.origin.y(), std::sin(fr.phi), std::cos(fr.phi)};
   }
-  return last;
-}
-
-// Sums over the whole coils k = 0 … N−1 only (the partial coil has its own integrals).
-CoilSums coil_sums(double n, double theta) {
-  CoilSums cs;
-  cs.n = n;
-  cs.theta = theta;
-  const auto& frames = cached_unit_frames(n, theta).f;
-  const int N = whole_coils(n);
+  PoseScratch::Coils::Sums cs;
   for (int k = 0; k < N; ++k) {
-    const auto& fr = frames[static_cast<std::size_t>(k)];
+    const auto& fr = c.frames[static_cast<std::size_t>(k)];
     const double cx = fr[0], cy = fr[1], sp = fr[2], cp = fr[3];
     cs.A1 += cx, cs.A2 += cy, cs.A11 += cx * cx, cs.A22 += cy * cy, cs.A12 += cx * cy;
     cs.S1 += sp, cs.C1 += cp, cs.S2 += sp * sp, cs.C2 += cp * cp, cs.SC += sp * cp;
     cs.Bxs += cx * sp, cs.Bxc += cx * cp, cs.Bys += cy * sp, cs.Byc += cy * cp;
   }
-  return cs;
-}
-
-// The workspace scan holds θ fixed while y varies: keep the last sums per thread.
-const CoilSums& cached_coil_sums(double n, double theta) {
-  thread_local CoilSums last;
-  if (last.n != n || !(last.theta == theta)) last = coil_sums(n, theta);
-  return last;
+  c.sums = cs;
+  c.n = n, c.theta = theta, c.filled = true;
+  return c;
 }
 
 // The α integrals of a partial coil over [0, β] (docs/MODEL.md §3.5): ∫ α^j sin²α and
@@ -160,10 +152,11 @@ PartialIntegrals partial_integrals(double b) {
 // (as in the whole-coil sums) and the integrals above,
 //   D_b += R [S0 zzᵀ + s S1 (zcᵀ + czᵀ) + (s² S2 + R² S0) ccᵀ]
 //   D_t += R [C0 zzᵀ + s C1 (zcᵀ + czᵀ) + s² C2 ccᵀ − R J0 (zeᵀ + ezᵀ) − R s J1 (ceᵀ + ecᵀ) + R² β eeᵀ].
-void add_partial_coil(double n, double R, Pose pose, Vec2 end, double s, ComplianceParts* out) {
+void add_partial_coil(double n, double R, Pose pose, Vec2 end, double s, const PoseScratch::Coils& coils,
+                      ComplianceParts* out) {
   const int N = whole_coils(n);
   const double beta = 2.0 * kPi * (n - N);
-  const auto& fr = cached_unit_frames(n, pose.theta).f[static_cast<std::size_t>(N)];
+  const auto& fr = coils.frames[static_cast<std::size_t>(N)];
   const double y = pose.y;
   const Vec3 z(end.x() - y * fr[0], -(end.y() - y * fr[1]), 1.0);
   const Vec3 c(fr[2], fr[3], 0.0), e(fr[3], -fr[2], 0.0);
@@ -186,11 +179,12 @@ void add_partial_coil(double n, double R, Pose pose, Vec2 end, double s, Complia
 // z_k = w0 + y g_k, w0 = (X, −Y, 1), g_k = (−ĉx, ĉy, 0), the sums over k reduce to the
 // (n, θ) sums of CoilSums: cost O(1) per pose. A partial last coil (fractional n) is
 // added by add_partial_coil; for integer n nothing is added.
-ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end) {
-  const double s = pitch_per_radian(n, pose);
+ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end, PoseScratch& scratch) {
+  const double s = pitch_per_radian(n, pose, scratch.trig(pose.theta).s);
   const double pi2 = kPi * kPi;
   const double a3 = 4.0 * kPi * pi2 / 3.0;
-  const CoilSums& cs = cached_coil_sums(n, pose.theta);
+  const PoseScratch::Coils& coils = coils_of(n, pose.theta, scratch);
+  const PoseScratch::Coils::Sums& cs = coils.sums;
   const double y = pose.y, X = end.x(), Y = end.y(), nn = whole_coils(n);
   // Σ z zᵀ (symmetric), with w0 = (X, −Y, 1) and G = Σ g = (−A1, A2, 0).
   Mat3 zz;
@@ -221,8 +215,13 @@ ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end) {
       out.bending(i, j) = out.bending(j, i) = R * (common + ab * cc[i][j]);
       out.torsion(i, j) = out.torsion(j, i) = R * (common + at * cc[i][j] + ee_t * ee[i][j]);
     }
-  if (coil_count(n) > whole_coils(n)) add_partial_coil(n, R, pose, end, s, &out);
+  if (coil_count(n) > whole_coils(n)) add_partial_coil(n, R, pose, end, s, coils, &out);
   return out;
+}
+
+ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end) {
+  PoseScratch scratch;
+  return compliance_parts(n, R, pose, end, scratch);
 }
 
 ComplianceParts compliance_parts_quadrature(double n, double R, Pose pose, Vec2 end, int nodes) {
@@ -230,7 +229,7 @@ ComplianceParts compliance_parts_quadrature(double n, double R, Pose pose, Vec2 
       table(gsl_integration_glfixed_table_alloc(static_cast<size_t>(nodes)),
             &gsl_integration_glfixed_table_free);
   if (!table) throw std::invalid_argument("compliance_parts_quadrature: bad node count");
-  const double s = pitch_per_radian(n, pose);
+  const double s = pitch_per_radian(n, pose, std::sin(pose.theta));
   ComplianceParts out;
   const int count = coil_count(n);
   for (int k = 0; k < count; ++k) {
@@ -266,26 +265,41 @@ Mat3 combine(const ComplianceParts& parts, const Spring& s) {
   return parts.bending / (s.E * second_moment(s.r)) + parts.torsion / (s.G * polar_moment(s.r));
 }
 
-Mat3 compliance(const Spring& s, Pose pose, Vec2 end, const SpringOptions& opt) {
+Mat3 compliance(const Spring& s, Pose pose, Vec2 end, const SpringOptions& opt, PoseScratch& scratch) {
   const ComplianceParts parts =
       opt.integral == CoilIntegral::closed_form
-          ? compliance_parts(s.n, s.R, pose, end)
+          ? compliance_parts(s.n, s.R, pose, end, scratch)
           : compliance_parts_quadrature(s.n, s.R, pose, end, opt.quadrature_nodes);
   return combine(parts, s);
 }
 
-Mat32 displacement_map(Pose pose, double d) {
-  const double t = detail::angle_trig(pose.theta).t;
+Mat3 compliance(const Spring& s, Pose pose, Vec2 end, const SpringOptions& opt) {
+  PoseScratch scratch;
+  return compliance(s, pose, end, opt, scratch);
+}
+
+Mat32 displacement_map(Pose pose, double d, PoseScratch& scratch) {
+  const double t = scratch.trig(pose.theta).t;
   const double sec2 = 1.0 + t * t;
   Mat32 p;
   p << 1.0, 0.0, -t, -(pose.y - d) * sec2, 0.0, 1.0;
   return p;
 }
 
-Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form) {
+Mat32 displacement_map(Pose pose, double d) {
+  PoseScratch scratch;
+  return displacement_map(pose, d, scratch);
+}
+
+Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form, PoseScratch& scratch) {
   const double dy = pose.y - H0;
-  if (form == DxForm::exact) return Vec3(dy, -(pose.y - d) * detail::angle_trig(pose.theta).t, pose.theta);
-  return displacement_map(pose, d) * Vec2(dy, pose.theta);
+  if (form == DxForm::exact) return Vec3(dy, -(pose.y - d) * scratch.trig(pose.theta).t, pose.theta);
+  return displacement_map(pose, d, scratch) * Vec2(dy, pose.theta);
+}
+
+Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form) {
+  PoseScratch scratch;
+  return spring_displacement(pose, H0, d, form, scratch);
 }
 
 double axial_rate(const Spring& s) { return s.G * std::pow(s.r, 4) / (4.0 * s.n * std::pow(s.R, 3)); }
@@ -318,7 +332,7 @@ double helix_dxx_excess(const Spring& s, double L) {
 // Appended for the stress checks (manufacturing.cpp): the moment at one element, computed as
 // compliance_parts_quadrature computes it, for one force f instead of the unit columns.
 Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const Vec3& f, int k, double alpha) {
-  const double s = pitch_per_radian(n, pose);
+  const double s = pitch_per_radian(n, pose, std::sin(pose.theta));
   const CoilFrame fr = coil_frame(k, n, pose);
   const double cp = std::cos(fr.phi), sp = std::sin(fr.phi);
   Mat3 rot;  // Rot_z(φ_k): coil frame → global
@@ -332,16 +346,21 @@ Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const Vec3& f, in
   return Vec3(ca * hc(0) + sa * hc(2), hc(1), -sa * hc(0) + ca * hc(2));
 }
 
-CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k) {
-  const auto& fr = cached_unit_frames(n, pose.theta).f[static_cast<std::size_t>(k)];
+CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k, PoseScratch& scratch) {
+  const auto& fr = coils_of(n, pose.theta, scratch).frames[static_cast<std::size_t>(k)];
   const double sp = fr[2], cp = fr[3];
   const Vec2 delta = end - pose.y * Vec2(fr[0], fr[1]);
   CoilLoad c;
   c.Z0 = delta.x() * f(0) - delta.y() * f(1) + f(2);  // ((O2 − C_k) × F)_z + m
   c.F_cx = sp * f(0) + cp * f(1);
   c.F_cy = cp * f(0) - sp * f(1);
-  c.s = pitch_per_radian(n, pose);
+  c.s = pitch_per_radian(n, pose, scratch.trig(pose.theta).s);
   return c;
+}
+
+CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k) {
+  PoseScratch scratch;
+  return coil_load(n, pose, end, f, k, scratch);
 }
 
 }  // namespace springopt

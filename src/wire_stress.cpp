@@ -115,13 +115,15 @@ struct CoilLaw {
 }  // namespace
 }  // namespace manufacturing_detail
 
-// The reusable work arrays of the search: the per-coil laws and grid maxima, and the α grid
-// of the last partial coil seen (rebuilt when the span changes).
+// The reusable work arrays of the search: the per-coil laws and grid maxima, the α grid
+// of the last partial coil seen (rebuilt when the span changes), and the coil frames of the
+// last (n, θ) that the coil laws read (spring.hpp, PoseScratch).
 struct WireStressScratch::Data {
   struct Best { double g; int j; double err; };
   std::vector<manufacturing_detail::CoilLaw> laws;
   std::vector<Best> best;
   manufacturing_detail::AlphaTable partial{2.0 * manufacturing_detail::kPi};
+  PoseScratch pose;
 };
 
 WireStressScratch::WireStressScratch() : d_(std::make_unique<Data>()) {}
@@ -142,8 +144,8 @@ const AlphaTable& alpha_table(double n, int k, AlphaTable& partial) {
 
 }  // namespace
 
-CoilLaw coil_law(const Spring& s, Pose pose, Vec2 end, const Vec3& f, int k) {
-  const CoilLoad c = coil_load(s.n, pose, end, f, k);  // the spring model's own law
+CoilLaw coil_law(const Spring& s, Pose pose, Vec2 end, const Vec3& f, int k, PoseScratch& scratch) {
+  const CoilLoad c = coil_load(s.n, pose, end, f, k, scratch);  // the spring model's own law
   CoilLaw law;
   law.q = s.R * c.F_cy;
   law.p = s.R * c.F_cx;
@@ -180,7 +182,7 @@ WireStress max_wire_stress_above(const Spring& s, Pose pose, Vec2 end, const Vec
   double pose_best = floor_g;
   for (int k = 0; k < coils; ++k) {
     const AlphaTable& t = alpha_table(s.n, k, partial);
-    const CoilLaw law = coil_law(s, pose, end, f, k);
+    const CoilLaw law = coil_law(s, pose, end, f, k, scratch.data().pose);
     laws[k] = law;
     if (law.bound() <= pose_best) continue;
     Best b{-1.0, 0, h * h * law.curvature_bound() / 8.0};

@@ -8,28 +8,6 @@
 
 namespace springopt {
 
-const char* to_string(Reason r) {
-  switch (r) {
-    case Reason::feasible: return "feasible";
-    case Reason::outside_range: return "outside_range";
-    case Reason::singular: return "singular";
-    case Reason::x_below_min: return "x_below_min";
-    case Reason::x_above_max: return "x_above_max";
-    case Reason::cable_too_short: return "cable_too_short";
-    case Reason::tension_below_min: return "tension_below_min";
-    case Reason::tension_above_max: return "tension_above_max";
-  }
-  return "unknown";
-}
-
-const char* WorkspaceResult::refinement_limit() const {
-  if (coarse) return "coarse";
-  if (panels_at_budget > 0) return "budget";
-  if (panels_at_depth > 0) return "depth";
-  if (panels_at_floor > 0) return "floor";
-  return "tolerance";
-}
-
 // Every test is written so that a NaN fails it (`!(v >= lo)`): a pose whose figures are not
 // numbers is never feasible (issue 15: absurd inputs gave NaN tensions called feasible).
 Reason classify(const Limits& lim, const PoseMechanics& pm) {
@@ -136,15 +114,16 @@ class SectionScanner {
     double det_prev = 0.0;
     for (int i = 0; i <= ny_; ++i) {
       const double y = i == ny_ ? lim_.y_max : lim_.y_min + i * h;
-      const PoseMechanics pm = evaluate_pose(j_, s_, so_, Pose{y, theta}, false);
+      const PoseMechanics pm = evaluate_pose(j_, s_, so_, Pose{y, theta}, false, scratch_);
       ++acc_->poses_evaluated;
       const double det = pm.kin.A.determinant();
       if (i > 0 && (det >= 0.0) != (det_prev >= 0.0)) {
         // A singular pose between the nodes is a pole of the tensions: the tension margins
         // change sign there without a root. Nodes just either side of it keep every sign
         // change visible to the scan below.
-        const double yp = root([&](double yy) { return kinematics(j_.geometry, {yy, theta}).A.determinant(); },
-                               ys.back(), det_prev, y, det);
+        const double yp =
+            root([&](double yy) { return kinematics(j_.geometry, {yy, theta}, scratch_).A.determinant(); },
+                 ys.back(), det_prev, y, det);
         const double delta = 1e3 * tol_;
         for (double yy : {yp - delta, yp + delta})
           if (yy > ys.back() && yy < y) {
@@ -183,12 +162,12 @@ class SectionScanner {
  private:
   Margins eval(double y) {
     ++acc_->poses_evaluated;
-    return margins(lim_, evaluate_pose(j_, s_, so_, Pose{y, theta_}, false));
+    return margins(lim_, evaluate_pose(j_, s_, so_, Pose{y, theta_}, false, scratch_));
   }
   // One margin at (y, θ). The x and cable-length margins need the kinematics only.
   double margin(int c, double y) {
     if (c >= kKinematicMargins) return eval(y)[c];
-    return kinematic_margin(lim_, kinematics(j_.geometry, Pose{y, theta_}), c);
+    return kinematic_margin(lim_, kinematics(j_.geometry, Pose{y, theta_}, scratch_), c);
   }
   auto margin_fn(int c) {
     return [this, c](double y) { return margin(c, y); };
@@ -323,7 +302,7 @@ class SectionScanner {
   // A feasible pose: updates min f_J and the extremes over the workspace.
   void record(double y) {
     const Pose p{y, theta_};
-    const PoseMechanics pm = evaluate_pose(j_, s_, so_, p, true);
+    const PoseMechanics pm = evaluate_pose(j_, s_, so_, p, true, scratch_);
     ++acc_->poses_evaluated;
     // An interval end is feasible by construction up to the root tolerance; a pose whose
     // figures are not all finite is not a sample of the workspace at all.
@@ -346,8 +325,8 @@ class SectionScanner {
   int ny_;
   WorkspaceResult* acc_;
   const FeasibleObserver* observer_;
-  double theta_ = 0.0;
-  double tol_ = 0.0;
+  double theta_ = 0.0, tol_ = 0.0;
+  PoseScratch scratch_;  // the trigonometry and coil sums of the section's θ (spring.hpp)
 };
 
 // The structure of a section: how many feasible intervals, and which constraint (or the
@@ -440,12 +419,13 @@ void refine_min_fJ(const Joint& j, const Spring& s, const Limits& lim, const Spr
   Pose best = res->min_fJ_pose;
   double f_best = res->min_fJ;
   const int dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+  PoseScratch scratch;  // neighbours share y or θ with the pose before them
   for (int guard = 0; guard < 2000 && sy > kYTolRel * yr; ++guard) {
     bool moved = false;
     for (const auto& d : dirs) {
       const Pose q{std::clamp(best.y + d[0] * sy, lim.y_min, lim.y_max),
                    std::clamp(best.theta + d[1] * st, lim.theta_min, lim.theta_max)};
-      const PoseMechanics pm = evaluate_pose(j, s, so, q, true);
+      const PoseMechanics pm = evaluate_pose(j, s, so, q, true, scratch);
       ++res->poses_evaluated;
       // An improvement must exceed round-off, or the search would wander along a plateau.
       if (classify(lim, pm) == Reason::feasible && finite_figures(pm) && pm.joint.f < f_best * (1.0 - 1e-12)) {
@@ -586,11 +566,12 @@ std::vector<MapRow> workspace_map(const Joint& j, const Spring& s, const Limits&
     throw std::invalid_argument("workspace_map: ny and ntheta must be in [1, 100000]");
   std::vector<MapRow> rows;
   rows.reserve(static_cast<size_t>(ny + 1) * (ntheta + 1));
+  PoseScratch scratch;  // y fastest: one θ per row of the grid
   for (int it = 0; it <= ntheta; ++it) {
     const double th = lim.theta_min + (lim.theta_max - lim.theta_min) * it / ntheta;
     for (int iy = 0; iy <= ny; ++iy) {
       const double y = lim.y_min + (lim.y_max - lim.y_min) * iy / ny;
-      MapRow row{Pose{y, th}, evaluate_pose(j, s, sopt, Pose{y, th}, true), Reason::feasible};
+      MapRow row{Pose{y, th}, evaluate_pose(j, s, sopt, Pose{y, th}, true, scratch), Reason::feasible};
       row.reason = classify(lim, row.mech);
       rows.push_back(row);
     }

@@ -56,6 +56,7 @@ WorkspaceStats workspace_stats(const Joint& j, const Spring& s, const Limits& li
   const double span = lim.theta_max - lim.theta_min;
   const double hy = (lim.y_max - lim.y_min) / ny;
   std::vector<Column> cols(ntheta + 1);
+  PoseScratch scratch;  // one θ per column
   auto feasible_at = [&](double th) { return feasible_intervals(j, s, lim, sopt, th, ny); };
   for (int i = 0; i <= ntheta; ++i) {
     Column& c = cols[i];
@@ -67,7 +68,7 @@ WorkspaceStats workspace_stats(const Joint& j, const Spring& s, const Limits& li
       const double step = (v.hi - v.lo) / (2 * m);
       for (int k = 0; k <= 2 * m; ++k) {
         const double y = k == 2 * m ? v.hi : v.lo + k * step;
-        const PoseMechanics pm = evaluate_pose(j, s, sopt, Pose{y, c.theta}, true);
+        const PoseMechanics pm = evaluate_pose(j, s, sopt, Pose{y, c.theta}, true, scratch);
         if (pm.kin.singular || !std::isfinite(pm.joint.f)) continue;
         const bool end = k == 0 || k == 2 * m;
         const double ws = step / 3.0 * (end ? 1.0 : k % 2 ? 4.0 : 2.0), wtr = step * (end ? 0.5 : 1.0);

@@ -55,12 +55,15 @@ struct Kinematics {
   bool singular = false;          ///< det A = 0 to round-off: tensions undefined
 };
 
+/// With `scratch` (spring.hpp, PoseScratch), the trigonometry of θ is the scratch's.
+Kinematics kinematics(const JointGeometry& g, Pose p, PoseScratch& scratch);
 Kinematics kinematics(const JointGeometry& g, Pose p);
 
 /// J⁻¹ = ∂l/∂X = B⁻¹ A (2×2). Precondition: lengths > 0.
 Mat2 inverse_jacobian(const Kinematics& k);
 
 /// Structure matrix S (3×2), rows (F_x, F_y, M_z): the cable wrench on the platform is S T.
+Mat32 structure_matrix(const JointGeometry& g, const Kinematics& k, PoseScratch& scratch);
 Mat32 structure_matrix(const JointGeometry& g, const Kinematics& k);
 
 /// Total derivatives ∂S/∂y and ∂S/∂θ with x following the constraint (analytic).
@@ -68,6 +71,8 @@ struct StructureDerivatives {
   Mat32 dy;
   Mat32 dtheta;
 };
+StructureDerivatives structure_matrix_derivatives(const JointGeometry& g, const Kinematics& k,
+                                                  PoseScratch& scratch);
 StructureDerivatives structure_matrix_derivatives(const JointGeometry& g, const Kinematics& k);
 
 /// Cable tensions T = Jᵀ Q = B A⁻ᵀ Q for the generalised force Q (in (y, θ)) that the
@@ -76,10 +81,12 @@ Vec2 cable_tensions(const Kinematics& k, const Vec2& Q);
 
 /// Generalised force in (y, θ) the cables balance: Q = −Pᵀ f + Pᵀ w_ext,
 /// f = (f_y, f_x, m) on the spring end, w_ext = (F_x, F_y, M_z) on the platform.
+Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& external_wrench, PoseScratch& scratch);
 Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& external_wrench);
 
 /// Cartesian stiffness K_J (3×2, rows (F_x, F_y, M_z), columns (y, θ)), eq. (21):
 /// K_J = −[∂S/∂y T, ∂S/∂θ T] − S K_l J⁻¹.
+Mat32 joint_stiffness(const Joint& j, const Kinematics& k, const Vec2& T, PoseScratch& scratch);
 Mat32 joint_stiffness(const Joint& j, const Kinematics& k, const Vec2& T);
 
 /// Everything at one pose for one spring.
@@ -97,7 +104,12 @@ struct PoseMechanics {
 
 /// Evaluates a pose. With `with_joint_stiffness` false, K, K_J and the indices f and f_J
 /// are skipped (left zero; feasibility needs only x, l and T). Preconditions: valid
-/// inputs (see problem.hpp).
+/// inputs (see problem.hpp). `scratch` (spring.hpp, PoseScratch) keeps the trigonometry of θ
+/// and the coil sums of (s.n, θ) between calls: a loop over y at fixed θ with one scratch
+/// costs O(1) a pose; the result is bit for bit the same with any scratch.
+PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions& opt, Pose p,
+                            bool with_joint_stiffness, PoseScratch& scratch);
+/// The same with a fresh scratch of its own (O(n) a call).
 PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions& opt, Pose p,
                             bool with_joint_stiffness = true);
 

@@ -7,8 +7,12 @@
 // Units: SI throughout (m, rad, N, N·m, Pa).
 #pragma once
 
+#include <cstdint>
+#include <cstring>
+#include <memory>
 #include <string>
 
+#include "springopt/detail/angle_trig.hpp"
 #include "springopt/types.hpp"
 
 namespace springopt {
@@ -47,6 +51,51 @@ struct SpringOptions {
   bool valid(std::string* why = nullptr) const;
 };
 
+// ---- The caller's scratch (Pinocchio's Model/Data split) --------------------------------
+
+namespace detail {
+/// a and b are the same double bit for bit (−0 ≠ +0; a NaN equals its own bit pattern).
+inline bool same_bits(double a, double b) {
+  std::uint64_t ua = 0, ub = 0;
+  std::memcpy(&ua, &a, sizeof a);
+  std::memcpy(&ub, &b, sizeof b);
+  return ua == ub;
+}
+}  // namespace detail
+
+/// The data of the per-pose computations, owned by the caller; Spring, Joint and the
+/// options are the model. A workspace scan holds θ fixed while y varies, so what depends on
+/// θ alone or on (n, θ) alone is kept here between calls:
+///   - sin, cos and tan of θ, keyed by θ;
+///   - the unit-height frames of every coil segment and the 14 whole-coil sums of the closed
+///     form (compliance_parts), keyed by (n, θ) together.
+/// Keys compare bit for bit; an entry is replaced whenever its key differs and is cleared
+/// before it is refilled (an exception leaves it empty). Contract: a function's result never
+/// depends on the scratch's history; any call gives bit for bit what it gives with a fresh
+/// PoseScratch (tests/test_pose_scratch.cpp). Not for two threads at once: one per worker,
+/// or per loop, as analyse_workspace owns one per analysis. Every function that takes one
+/// has an overload without it that uses a fresh scratch of its own (no state survives it).
+class PoseScratch {
+ public:
+  PoseScratch();
+  ~PoseScratch();
+  PoseScratch(PoseScratch&&) noexcept;
+  PoseScratch& operator=(PoseScratch&&) noexcept;
+
+  /// sin, cos and tan of θ, computed unless θ is the last angle asked for.
+  const detail::AngleTrig& trig(double theta) {
+    if (!(has_trig_ && detail::same_bits(trig_.theta, theta))) trig_ = detail::angle_trig(theta), has_trig_ = true;
+    return trig_;
+  }
+  struct Coils;     ///< src/spring.cpp: the coil frames and sums of the last (n, θ)
+  Coils& coils();   ///< allocated on first use
+
+ private:
+  detail::AngleTrig trig_;
+  bool has_trig_ = false;
+  std::unique_ptr<Coils> coils_;
+};
+
 // ---- Coils of a possibly fractional n (docs/MODEL.md §3.5) ------------------------------
 // n = N + f with N = ⌊n⌋ whole coils k = 0 … N−1, each over α ∈ [0, 2π], and, when f > 0,
 // a last partial coil k = N over α ∈ [0, 2π f]. Coil k's frame sits at arc fraction k/n and
@@ -77,6 +126,8 @@ struct ComplianceParts {
 /// θ = 0 (straight spring) is its own branch. Closed form; cost O(n). n may be fractional:
 /// the partial last coil is integrated over its angle in closed form (docs/MODEL.md §3.5).
 /// Preconditions: n ≥ 1 and finite, R > 0, pose.y > 0.
+ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end, PoseScratch& scratch);
+/// The same with a fresh scratch of its own (recomputes the coil sums: cost O(n)).
 ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end);
 
 /// The same by Gauss–Legendre quadrature of the energy density with `nodes` nodes per
@@ -89,13 +140,16 @@ ComplianceParts compliance_parts_quadrature(double n, double R, Pose pose, Vec2 
 Mat3 combine(const ComplianceParts& parts, const Spring& s);
 
 /// Compliance D (3×3, symmetric, order (y, x, θ)) of spring `s` at `pose`, moment point `end`.
+Mat3 compliance(const Spring& s, Pose pose, Vec2 end, const SpringOptions& opt, PoseScratch& scratch);
 Mat3 compliance(const Spring& s, Pose pose, Vec2 end, const SpringOptions& opt = {});
 
 /// P = ∂(y, x, θ)/∂(y, θ) of the platform centre under the shaft constraint (eq. 14):
 /// [[1, 0], [−tanθ, −(y−d) sec²θ], [0, 1]]. d: pivot height [m].
+Mat32 displacement_map(Pose pose, double d, PoseScratch& scratch);
 Mat32 displacement_map(Pose pose, double d);
 
 /// Spring displacement (Δy, Δx, θ) from the free state, Δy = y − H0, with Δx per `form`.
+Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form, PoseScratch& scratch);
 Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form);
 
 // ---- Classical closed forms of the straight spring (length L = y, θ = 0) ----------------
@@ -129,13 +183,14 @@ Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const Vec3& f, in
 /// The law of the internal moment along coil k (docs/MODEL.md §3.2): with
 /// Z(α) = Z0 + s α F_cx, M_rad = sin α · Z, M_ax = −R sin α · F_cx, M_tan = cos α · Z − R F_cy.
 /// Same geometry as internal_moments (k-th coil frame, moments about `end`), computed
-/// without trigonometric calls once the coil frames of (n, θ) are known (cached per thread).
+/// without trigonometric calls once the coil frames of (n, θ) are in `scratch`.
 struct CoilLoad {
   double Z0 = 0.0;   ///< [N·m]
   double F_cx = 0.0; ///< [N]
   double F_cy = 0.0; ///< [N]
   double s = 0.0;    ///< pitch per radian of α [m]
 };
+CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k, PoseScratch& scratch);
 CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k);
 
 }  // namespace springopt

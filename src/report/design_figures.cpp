@@ -192,9 +192,10 @@ std::vector<Fig> design_figures(const json& results, const ReportProblem& rp, co
     bool clipped = false;
     std::vector<std::pair<double, double>> feasible;
     const double step = (lim.y_max - lim.y_min) / (N - 1);
+    PoseScratch scratch;  // one θ for every y
     for (int i = 0; i < N; ++i) {
       const double y = lim.y_min + (lim.y_max - lim.y_min) * i / (N - 1);
-      const PoseMechanics pm = evaluate_pose(p.joint, s, p.model.spring, Pose{y, th}, false);
+      const PoseMechanics pm = evaluate_pose(p.joint, s, p.model.spring, Pose{y, th}, false, scratch);
       const Reason rsn = classify(lim, pm);
       const bool feas = rsn == Reason::feasible;
       td << dat(y) << ' ' << dat(pm.T.x()) << ' ' << dat(pm.T.y()) << ' ' << (feas ? 1 : 0) << ' ' << static_cast<int>(rsn) << '\n';

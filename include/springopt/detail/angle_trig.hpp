@@ -1,5 +1,6 @@
-// sin, cos and tan of the bending angle, kept per thread for the last θ: the workspace
-// scan holds θ fixed while y varies, so a pose then costs no trigonometric call.
+// sin, cos and tan of the bending angle θ, computed together: a value, not a cache. The
+// caller that evaluates many poses at one θ keeps it in its PoseScratch (spring.hpp), so a
+// pose at a θ already seen costs no trigonometric call.
 #pragma once
 
 #include <cmath>
@@ -8,14 +9,10 @@
 namespace springopt::detail {
 
 struct AngleTrig {
-  double theta = std::numeric_limits<double>::quiet_NaN();
-  double s = 0.0, c = 1.0, t = 0.0;  ///< sin θ, cos θ, tan θ
+  double theta = std::numeric_limits<double>::quiet_NaN();  ///< the angle they belong to [rad]
+  double s = 0.0, c = 1.0, t = 0.0;                         ///< sin θ, cos θ, tan θ
 };
 
-inline const AngleTrig& angle_trig(double theta) {
-  thread_local AngleTrig last;
-  if (!(last.theta == theta)) last = {theta, std::sin(theta), std::cos(theta), std::tan(theta)};
-  return last;
-}
+inline AngleTrig angle_trig(double theta) { return {theta, std::sin(theta), std::cos(theta), std::tan(theta)}; }
 
 }  // namespace springopt::detail
