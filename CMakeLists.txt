@@ -50,6 +50,7 @@ add_library(springopt_lib
   src/bounds.cpp
   src/digest.cpp
   src/evaluate.cpp
+  src/design_maps.cpp
   src/workspace_stats.cpp
   src/figures.cpp
   src/catalogue.cpp
@@ -74,7 +75,6 @@ add_library(springopt_lib
   src/text.cpp
   src/search/archive.cpp
   src/search/select.cpp
-  src/search/parse.cpp
   src/search/nlopt.cpp
   src/search/run.cpp
   src/screen.cpp
@@ -95,6 +95,8 @@ add_library(springopt_lib
   src/io/evaluation.cpp
   src/io/tolerance.cpp
   src/io/manufacturing.cpp
+  src/io/problem.cpp
+  src/io/search_parse.cpp
 )
 add_library(springopt::springopt ALIAS springopt_lib)
 if(SPRINGOPT_HOT_FLAGS)
