@@ -110,10 +110,11 @@ DesignMaps design_maps(const Problem& p, const Evaluation& recorded, const Desig
                       " rad.");
   }
   const int N = o.tension_samples;
+  PoseScratch scratch;  // one θ for every y
   for (int i = 0; i < N; ++i) {
     TensionSample t;
     t.y = lim.y_min + (lim.y_max - lim.y_min) * i / (N - 1);
-    const PoseMechanics pm = evaluate_pose(p.joint, s, p.model.spring, Pose{t.y, m.tension_theta}, false);
+    const PoseMechanics pm = evaluate_pose(p.joint, s, p.model.spring, Pose{t.y, m.tension_theta}, false, scratch);
     t.reason = classify(lim, pm);
     t.T1 = pm.T.x();
     t.T2 = pm.T.y();
