@@ -14,7 +14,6 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "springopt/design_maps.hpp"
-#include "springopt/io/evaluation.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/output_file.hpp"
 #include "springopt/paths.hpp"
@@ -38,44 +37,24 @@ void parse_grid(const std::string& text, DesignMapOptions* o) {
   o->ntheta = static_cast<int>(*nt);
 }
 
-/// The problem the design figures are computed in, or why there is none (the Results'
-/// problem, problem_source and problem_notes: io::load_results with problem_optional).
-struct ReportProblem {
-  std::optional<Problem> problem;
-  std::string source;              ///< where it came from
-  std::vector<std::string> notes;  ///< why it is missing, or how it differs from the record
-};
-
-/// The id of a {"id": …} object of the results (the selected design, the reference).
-std::optional<std::size_t> marked_id(const nlohmann::json& results, const char* key) {
-  if (!results.contains(key)) return std::nullopt;
-  const nlohmann::json& m = results.at(key);
-  if (!m.is_object() || !m.contains("id") || !m.at("id").is_number_unsigned()) return std::nullopt;
-  const auto id = m.at("id").get<std::size_t>();
-  if (id >= results.at("designs").size()) return std::nullopt;
-  return id;
-}
-
 /// The maps of the selected design and of the reference (when it is another design) in
-/// the problem, as write_report draws them.
-DesignFigureData design_figure_data(const nlohmann::json& results, ReportProblem rp, const DesignMapOptions& mo) {
+/// the Results' problem, as write_report draws them; none without a problem (its notes
+/// say why).
+DesignFigureData design_figure_data(const Results& r, const DesignMapOptions& mo) {
   DesignFigureData d;
-  d.problem_notes = std::move(rp.notes);
+  d.problem_notes = r.problem_notes;
   d.ny = mo.ny;
   d.ntheta = mo.ntheta;
-  if (!rp.problem) return d;
-  d.problem_source = rp.source;
+  if (!r.problem) return d;
+  d.problem_source = r.problem_source;
   auto maps = [&](std::size_t id, const std::string& label) {
-    const Evaluation e = evaluation_from_json(results.at("designs").at(id));
     const std::string who = "design #" + std::to_string(id) + " (" + label + ")";
-    return design_maps(*rp.problem, e, mo, who, rp.source + ": design #" + std::to_string(id));
+    return design_maps(*r.problem, r.outcome.evaluations.at(id), mo, who, r.problem_source + ": design #" + std::to_string(id));
   };
-  const auto sel = marked_id(results, "selected"), ref = marked_id(results, "reference");
+  const std::optional<std::size_t> sel = r.outcome.selected;
+  const std::optional<std::size_t> ref = r.reference ? std::optional<std::size_t>(r.reference->id) : std::nullopt;
   if (sel) d.selected = maps(*sel, "selected design");
-  if (ref && ref != sel) {
-    std::string label = results.at("reference").value("label", std::string("reference"));
-    d.reference = maps(*ref, label.empty() ? "reference" : label);
-  }
+  if (ref && ref != sel) d.reference = maps(*ref, r.study.reference_label.empty() ? "reference" : r.study.reference_label);
   return d;
 }
 
@@ -115,14 +94,10 @@ int run_report(int argc, char** argv) {
                                          "is shard " + shard.at("index").dump() + " of " + shard.at("count").dump() +
                                              ", a partial result: combine the shards with 'springopt merge' and report that"));
   const auto t0 = std::chrono::steady_clock::now();
-  ReportProblem problem;
-  problem.problem = typed.problem;
-  problem.source = typed.problem_source;
-  problem.notes = typed.problem_notes;
-  for (const std::string& n : problem.notes) std::fprintf(stderr, "springopt report: warning: %s\n", n.c_str());
-  const std::vector<std::string> problem_notes = problem.notes;
+  for (const std::string& n : typed.problem_notes) std::fprintf(stderr, "springopt report: warning: %s\n", n.c_str());
+  const std::vector<std::string>& problem_notes = typed.problem_notes;
 
-  const DesignFigureData designs = design_figure_data(results, std::move(problem), mo);
+  const DesignFigureData designs = design_figure_data(typed, mo);
   const ReportOutcome r = write_report_folder(typed, results, designs, o, *out);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string shown = *out;
