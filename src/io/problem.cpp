@@ -272,8 +272,8 @@ Design design_from_json(const nlohmann::json& j, const std::string& where) {
   return d;
 }
 
-ModelOptions model_from_json(const nlohmann::json& j, const std::string& where) {
-  return parse_model(JsonObject(j, where, ""));
+ModelOptions model_from_json(const nlohmann::json& j, const std::string& where, const std::string& path) {
+  return parse_model(JsonObject(j, where, path));
 }
 
 nlohmann::json to_json(const ModelOptions& m) {

@@ -32,22 +32,6 @@ std::optional<std::size_t> brief_id(const json& brief) {
   return brief.is_object() && brief.contains("id") ? id_of(brief.at("id")) : std::nullopt;
 }
 
-// The model as to_json(ModelOptions) writes it (the recorded /model).
-ModelOptions model_from_json(const json& m) {
-  ModelOptions o;
-  if (!m.is_object()) return o;
-  if (m.contains("dx_form")) o.spring.dx_form = enum_of(io::kDxForms, m.at("dx_form"), "/model/dx_form");
-  if (m.contains("coil_integral")) o.spring.integral = enum_of(io::kCoilIntegrals, m.at("coil_integral"), "/model/coil_integral");
-  o.spring.quadrature_nodes = m.value("quadrature_nodes", o.spring.quadrature_nodes);
-  const json w = m.value("workspace", json::object());
-  o.workspace.ny = w.value("ny", o.workspace.ny);
-  o.workspace.ntheta = w.value("ntheta", o.workspace.ntheta);
-  o.workspace.area_rel_tol = w.value("area_rel_tol", o.workspace.area_rel_tol);
-  o.workspace.max_depth = w.value("max_depth", o.workspace.max_depth);
-  o.workspace.max_sections = w.value("max_sections", o.workspace.max_sections);
-  return o;
-}
-
 // The study as the file records it, for a reader without the problem: no series or stock
 // list, no hypervolume references.
 SearchSpec recorded_study(const json& j, const std::string& file) {
@@ -210,7 +194,8 @@ Results results_from_json(const json& j, const std::string& file, const ResultsR
     outcome_from_json(j, &r);
     r.study = recorded_study(j, file);
     if (o.recreate_problem) recreate_problem(o, &r);
-    r.model = r.problem && !j.contains("model") ? r.problem->model : model_from_json(j.value("model", json()));
+    r.model = r.problem && !j.contains("model") ? r.problem->model
+              : j.contains("model") ? model_from_json(j.at("model"), file, "/model") : ModelOptions{};
     const json dc = j.value("default_constraints", json());
     r.default_constraints_on = dc.is_object() ? dc.value("on", true) : r.problem ? r.problem->checks.default_constraints : true;
     if (j.contains("reference") && j.at("reference").is_object()) {

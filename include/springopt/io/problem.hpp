@@ -43,7 +43,8 @@ nlohmann::json to_json(const ModelOptions& m);
 /// Reads to_json(Design) back (results files): {n, material, R, r, H0?, part?, Rm?,
 /// vendor?}; types only, no check against a problem. Throws InputError naming `where`.
 Design design_from_json(const nlohmann::json& j, const std::string& where);
-/// Reads to_json(ModelOptions) back with the problem file's rules (/model).
-ModelOptions model_from_json(const nlohmann::json& j, const std::string& where);
+/// Reads to_json(ModelOptions) back with the problem file's rules (/model); `path` is the
+/// object's JSON path in `where` for messages ("/model" in a results file).
+ModelOptions model_from_json(const nlohmann::json& j, const std::string& where, const std::string& path = "");
 
 }  // namespace springopt
