@@ -175,6 +175,39 @@ TEST(Reasons, TheSwitchMustBeABoolean) {
                    "the default constraints: solid_length, working_length_inner, solid_stress)");
 }
 
+// Bugs caught: a design counted twice for a rule two constraints share, a status other
+// than "fail" folded into the failing rule, the most frequent rule not first, a design
+// without reasons counted. The counts are made by hand from the constraints below.
+TEST(Reasons, CountsCountEachDesignOncePerRuleMostFrequentFirst) {
+  SearchSpec s;
+  for (const char* f : {"A_w", "A_w", "min_fJ"}) {
+    FigureConstraint c;
+    c.figure = f;
+    c.at_least = true;
+    c.value = 1.0;
+    c.source = "/constraints";
+    s.constraints.push_back(c);
+  }
+  SearchOutcome out;
+  const auto add = [&](double A_w, double min_fJ, bool admissible) {
+    Evaluation e;
+    e.workspace.A_w = A_w;
+    e.workspace.min_fJ = min_fJ;
+    out.evaluations.push_back(e);
+    out.admissible.push_back(admissible);
+  };
+  add(0.0, std::nan(""), false);  // A_w (twice) and min_fJ undefined
+  add(0.0, 2.0, false);           // A_w (twice)
+  add(2.0, 2.0, true);            // none
+  const std::vector<ReasonCount> c = reason_counts(s, out);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].rule, "A_w >= 1");
+  EXPECT_EQ(c[0].designs, 2);
+  EXPECT_EQ(c[1].rule, "min_fJ >= 1 (undefined)");
+  EXPECT_EQ(c[1].status, "undefined");
+  EXPECT_EQ(c[1].designs, 1);
+}
+
 namespace {
 
 // The paper's problem as shipped (defaults on) or as published (off) on a small product
