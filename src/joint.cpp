@@ -105,13 +105,13 @@ Vec2 cable_tensions(const Kinematics& k, const Vec2& Q) {
   return Vec2(k.l[0] * lam.x(), k.l[1] * lam.y());
 }
 
-Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& w, PoseScratch& scratch) {
+Vec2 generalised_load(Pose p, double d, const SpringForce& f_spring, const Vec3& w, PoseScratch& scratch) {
   const Mat32 P = displacement_map(p, d, scratch);
-  const Vec3 w_yxm(w.y(), w.x(), w.z());
-  return P.transpose() * (w_yxm - f_spring);
+  const SpringForce w_yxm{w(wrench_axis::y), w(wrench_axis::x), w(wrench_axis::m)};  // in the spring's order
+  return P.transpose() * (w_yxm.vec() - f_spring.vec());
 }
 
-Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& w) {
+Vec2 generalised_load(Pose p, double d, const SpringForce& f_spring, const Vec3& w) {
   PoseScratch scratch;
   return generalised_load(p, d, f_spring, w, scratch);
 }
@@ -122,8 +122,8 @@ Mat32 joint_stiffness(const Joint& j, const Kinematics& k, const Vec2& T, PoseSc
   const double eac = j.cable.E_c * j.cable.A_c;
   const Vec2 kl(eac / (k.l[0] + j.cable.l_cw), eac / (k.l[1] + j.cable.l_cw));
   Mat32 KJ;
-  KJ.col(0) = -dS.dy * T;
-  KJ.col(1) = -dS.dtheta * T;
+  KJ.col(pose_axis::y) = -dS.dy * T;
+  KJ.col(pose_axis::theta) = -dS.dtheta * T;
   KJ -= S * kl.asDiagonal() * inverse_jacobian(k);
   return KJ;
 }
@@ -139,7 +139,7 @@ PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions
   out.kin = kinematics(j.geometry, p, scratch);
   const Vec2 end(out.kin.x, p.y);
   out.Kp = compliance(s, p, end, opt, scratch).inverse();
-  out.f = out.Kp * spring_displacement(p, s.H0, j.geometry.d, opt.dx_form, scratch);
+  out.f = SpringForce::of(out.Kp * spring_displacement(p, s.H0, j.geometry.d, opt.dx_form, scratch).vec());
   if (with_joint_stiffness) {
     out.K = out.Kp * displacement_map(p, j.geometry.d, scratch);
     out.spring = homogenised_index(out.K);

@@ -24,9 +24,9 @@ inline double mpa(double pa) { return pa * 1e-6; }
 
 /// The fast search of max_wire_stress: skips coils whose bound cannot beat `floor_g` (|M|²
 /// of a maximum already known); returns coil = −1 when no coil can.
-WireStress max_wire_stress_above(const Spring& s, Pose pose, Vec2 end, const Vec3& f, double floor_g,
+WireStress max_wire_stress_above(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, double floor_g,
                                  WireStressScratch& scratch);
 /// The wire stress at coil `coil`, angle `alpha` (internal_moments at that point).
-WireStress wire_stress_at(const Spring& s, Pose pose, Vec2 end, const Vec3& f, int coil, double alpha);
+WireStress wire_stress_at(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, int coil, double alpha);
 
 }  // namespace springopt::manufacturing_detail

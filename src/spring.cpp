@@ -291,13 +291,13 @@ Mat32 displacement_map(Pose pose, double d) {
   return displacement_map(pose, d, scratch);
 }
 
-Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form, PoseScratch& scratch) {
+SpringDisplacement spring_displacement(Pose pose, double H0, double d, DxForm form, PoseScratch& scratch) {
   const double dy = pose.y - H0;
-  if (form == DxForm::exact) return Vec3(dy, -(pose.y - d) * scratch.trig(pose.theta).t, pose.theta);
-  return displacement_map(pose, d, scratch) * Vec2(dy, pose.theta);
+  if (form == DxForm::exact) return {dy, -(pose.y - d) * scratch.trig(pose.theta).t, pose.theta};
+  return SpringDisplacement::of(displacement_map(pose, d, scratch) * Vec2(dy, pose.theta));
 }
 
-Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form) {
+SpringDisplacement spring_displacement(Pose pose, double H0, double d, DxForm form) {
   PoseScratch scratch;
   return spring_displacement(pose, H0, d, form, scratch);
 }
@@ -316,10 +316,11 @@ Mat3 haringx_compliance(const Spring& s, double L) {
   const double beta = haringx_bending_rigidity(s, L);
   const double cs = haringx_shear_rigidity(s, L);
   Mat3 d = Mat3::Zero();
-  d(0, 0) = 1.0 / axial_rate(s);
-  d(1, 1) = L * L * L / (3.0 * beta) + L / cs;
-  d(1, 2) = d(2, 1) = -L * L / (2.0 * beta);
-  d(2, 2) = L / beta;
+  using namespace yxt;
+  d(y, y) = 1.0 / axial_rate(s);
+  d(x, x) = L * L * L / (3.0 * beta) + L / cs;
+  d(x, theta) = d(theta, x) = -L * L / (2.0 * beta);
+  d(theta, theta) = L / beta;
   return d;
 }
 
@@ -331,7 +332,7 @@ double helix_dxx_excess(const Spring& s, double L) {
 
 // Appended for the stress checks (manufacturing.cpp): the moment at one element, computed as
 // compliance_parts_quadrature computes it, for one force f instead of the unit columns.
-Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const Vec3& f, int k, double alpha) {
+Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const SpringForce& f, int k, double alpha) {
   const double s = pitch_per_radian(n, pose, std::sin(pose.theta));
   const CoilFrame fr = coil_frame(k, n, pose);
   const double cp = std::cos(fr.phi), sp = std::sin(fr.phi);
@@ -341,24 +342,24 @@ Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const Vec3& f, in
   const Vec3 local(R * ca, s * alpha, R * sa);
   const Vec3 p = Vec3(fr.origin.x(), fr.origin.y(), 0.0) + rot * local;
   const Vec3 arm = Vec3(end.x(), end.y(), 0.0) - p;
-  const Vec3 global = arm.cross(Vec3(f(1), f(0), 0.0)) + Vec3(0.0, 0.0, f(2));
+  const Vec3 global = arm.cross(Vec3(f.x, f.y, 0.0)) + Vec3(0.0, 0.0, f.m);
   const Vec3 hc = rot.transpose() * global;  // in the coil frame
   return Vec3(ca * hc(0) + sa * hc(2), hc(1), -sa * hc(0) + ca * hc(2));
 }
 
-CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k, PoseScratch& scratch) {
+CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k, PoseScratch& scratch) {
   const auto& fr = coils_of(n, pose.theta, scratch).frames[static_cast<std::size_t>(k)];
   const double sp = fr[2], cp = fr[3];
   const Vec2 delta = end - pose.y * Vec2(fr[0], fr[1]);
   CoilLoad c;
-  c.Z0 = delta.x() * f(0) - delta.y() * f(1) + f(2);  // ((O2 − C_k) × F)_z + m
-  c.F_cx = sp * f(0) + cp * f(1);
-  c.F_cy = cp * f(0) - sp * f(1);
+  c.Z0 = delta.x() * f.y - delta.y() * f.x + f.m;  // ((O2 − C_k) × F)_z + m
+  c.F_cx = sp * f.y + cp * f.x;
+  c.F_cy = cp * f.y - sp * f.x;
   c.s = pitch_per_radian(n, pose, scratch.trig(pose.theta).s);
   return c;
 }
 
-CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k) {
+CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k) {
   PoseScratch scratch;
   return coil_load(n, pose, end, f, k, scratch);
 }

@@ -16,10 +16,16 @@ double smallest_singular_value(const Mat2& m) {
   return std::abs(det) / smax;
 }
 
+// The two translational rows come first and the rotational row last in both orders the
+// index is taken in: K's (y, x, θ) and K_J's (F_x, F_y, M_z).
+constexpr int kRotationRow = yxt::theta;
+static_assert(yxt::theta == wrench_axis::m && yxt::y < 2 && yxt::x < 2 && wrench_axis::x < 2 && wrench_axis::y < 2,
+              "translational rows 0 and 1, rotational row 2");
+
 StiffnessIndex homogenised_index(const Mat32& K) {
   StiffnessIndex out;
   out.k_t = smallest_singular_value(K.topRows<2>());
-  out.k_r = K.row(2).norm();
+  out.k_r = K.row(kRotationRow).norm();
   out.f = out.k_t * out.k_r;
   return out;
 }

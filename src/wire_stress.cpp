@@ -144,7 +144,7 @@ const AlphaTable& alpha_table(double n, int k, AlphaTable& partial) {
 
 }  // namespace
 
-CoilLaw coil_law(const Spring& s, Pose pose, Vec2 end, const Vec3& f, int k, PoseScratch& scratch) {
+CoilLaw coil_law(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, int k, PoseScratch& scratch) {
   const CoilLoad c = coil_load(s.n, pose, end, f, k, scratch);  // the spring model's own law
   CoilLaw law;
   law.q = s.R * c.F_cy;
@@ -154,7 +154,7 @@ CoilLaw coil_law(const Spring& s, Pose pose, Vec2 end, const Vec3& f, int k, Pos
   return law;
 }
 
-WireStress wire_stress_at(const Spring& s, Pose pose, Vec2 end, const Vec3& f, int coil, double alpha) {
+WireStress wire_stress_at(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, int coil, double alpha) {
   WireStress w;
   w.coil = coil;
   w.alpha = alpha;
@@ -169,7 +169,7 @@ WireStress wire_stress_at(const Spring& s, Pose pose, Vec2 end, const Vec3& f, i
 
 // Coils: every segment of coil_count(n), the partial last one on its own grid (the error
 // bound keeps the whole coil's step, which is larger).
-WireStress max_wire_stress_above(const Spring& s, Pose pose, Vec2 end, const Vec3& f, double floor_g,
+WireStress max_wire_stress_above(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, double floor_g,
                                  WireStressScratch& scratch) {
   const double h = 2.0 * kPi / kAlphaIntervals;
   const int coils = coil_count(s.n);
@@ -217,13 +217,13 @@ WireStress max_wire_stress_above(const Spring& s, Pose pose, Vec2 end, const Vec
 
 using namespace manufacturing_detail;
 
-WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const Vec3& f, WireStressScratch& scratch) {
+WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, WireStressScratch& scratch) {
   WireStress w = max_wire_stress_above(s, pose, end, f, -1.0, scratch);
   if (w.coil < 0) w = wire_stress_at(s, pose, end, f, 0, 0.0);  // f = 0: every point is a maximum
   return w;
 }
 
-WireStress max_wire_stress_reference(const Spring& s, Pose pose, Vec2 end, const Vec3& f, int alpha_points) {
+WireStress max_wire_stress_reference(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, int alpha_points) {
   if (alpha_points < 2) throw std::invalid_argument("max_wire_stress_reference: alpha_points must be >= 2");
   int best_k = 0;
   double best_alpha = 0.0, best_g = -1.0;
@@ -243,7 +243,7 @@ WireStress max_wire_stress_reference(const Spring& s, Pose pose, Vec2 end, const
   return wire_stress_at(s, pose, end, f, best_k, best_alpha);
 }
 
-WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const Vec3& f) {
+WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const SpringForce& f) {
   WireStressScratch scratch;
   return max_wire_stress(s, pose, end, f, scratch);
 }

@@ -65,7 +65,7 @@ Margins margins(const Limits& lim, const PoseMechanics& pm) {
 // Every figure a feasible sample contributes to the results is a finite number.
 bool finite_figures(const PoseMechanics& pm) {
   return std::isfinite(pm.kin.x) && std::isfinite(pm.kin.l[0]) && std::isfinite(pm.kin.l[1]) && pm.T.allFinite() &&
-         pm.f.allFinite() && std::isfinite(pm.joint.f) && std::isfinite(pm.spring.f);
+         pm.f.vec().allFinite() && std::isfinite(pm.joint.f) && std::isfinite(pm.spring.f);
 }
 
 // Sorted intersection of two sorted lists of disjoint intervals.
@@ -313,7 +313,7 @@ class SectionScanner {
       acc_->min_fJ_pose = p;
     }
     acc_->y_feasible_min = std::fmin(acc_->y_feasible_min, p.y);
-    acc_->max_compression_force = std::fmax(acc_->max_compression_force, -pm.f.x());
+    acc_->max_compression_force = std::fmax(acc_->max_compression_force, -pm.f.y);
     acc_->max_tension = std::fmax(acc_->max_tension, pm.T.maxCoeff());
     if (observer_ && *observer_) (*observer_)(pm);
   }

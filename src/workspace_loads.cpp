@@ -26,7 +26,7 @@ void accumulate(WorkspaceLoads* w, const Spring& s, const PoseMechanics& pm, Wir
   const Pose p = pm.kin.pose;
   const bool first = w->samples == 0;
   ++w->samples;
-  const double axial = centre_line_length(p), inner = inner_side_length(p, s.R), force = -pm.f(0);
+  const double axial = centre_line_length(p), inner = inner_side_length(p, s.R), force = -pm.f.y;
   if (first || axial < w->min_axial_length) w->min_axial_length = axial, w->min_axial_length_pose = p;
   if (first || axial > w->max_axial_length) w->max_axial_length = axial, w->max_axial_length_pose = p;
   if (first || inner < w->min_inner_length) w->min_inner_length = inner, w->min_inner_length_pose = p;

@@ -42,7 +42,7 @@ TEST(FastPath, PoseQuantitiesMatchTheQuadraturePath) {
       const PoseMechanics b = evaluate_pose(j, s, reference(), p);
       EXPECT_LT(rel(a.Kp, b.Kp), kPoseTol);
       EXPECT_LT(rel(a.K, b.K), kPoseTol);
-      EXPECT_LT(rel(a.f, b.f), kPoseTol);
+      EXPECT_LT(rel(a.f.vec(), b.f.vec()), kPoseTol);
       EXPECT_LT(rel(a.T, b.T), kPoseTol);
       EXPECT_LT(rel(a.KJ, b.KJ), kPoseTol);
       // f = k_t k_r can sit at a zero of k_t (at θ = 0, y ≈ 0.05 m: docs/MODEL.md §8 row 7),

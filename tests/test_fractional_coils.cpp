@@ -129,7 +129,7 @@ TEST(FractionalCoils, AxialRateIsTheClassicalClosedFormForNonIntegerN) {
         const Mat3 D = compliance(s, Pose{0.07, 0.0}, Vec2(0.0, 0.07), opt);
         const double d = 2.0 * s.r, Dm = 2.0 * s.R;
         const double hand = s.G * std::pow(d, 4) / (8.0 * std::pow(Dm, 3) * n);
-        EXPECT_NEAR(1.0 / D(0, 0) / hand, 1.0, 1e-12) << n << " " << material;
+        EXPECT_NEAR(1.0 / D(yxt::y, yxt::y) / hand, 1.0, 1e-12) << n << " " << material;
         EXPECT_NEAR(axial_rate(s) / hand, 1.0, 1e-12);
       }
 }
@@ -182,7 +182,7 @@ TEST(FractionalCoils, WireStressSearchCoversThePartialCoil) {
     const Spring s = paper_spring(n, 4, 0.015, 0.0015);
     for (double th : {-1.2, -0.4, 0.0}) {
       const Pose p{0.05, th};
-      const Vec3 f(-80.0, -30.0, -0.5);
+      const SpringForce f{-80.0, -30.0, -0.5};  // f_y, f_x [N], m [N·m]
       const WireStress a = max_wire_stress(s, p, platform_centre(p), f);
       const WireStress b = max_wire_stress_reference(s, p, platform_centre(p), f, 720);
       EXPECT_NEAR(a.tau_eq / b.tau_eq, 1.0, 1e-10) << n << " " << th;

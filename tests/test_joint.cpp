@@ -74,14 +74,16 @@ TEST(Joint, TensionsSatisfyVirtualWork) {
     const PoseMechanics pm = evaluate_pose(j, s, {}, p);
     const Mat2 Jinv = inverse_jacobian(pm.kin);
     const Mat32 P = displacement_map(p, j.geometry.d);
-    const Vec3 w(j.external_wrench.y(), j.external_wrench.x(), j.external_wrench.z());
-    const Vec2 residual = Jinv.transpose() * pm.T + P.transpose() * (pm.f - w);
-    EXPECT_LT(residual.norm(), 1e-12 * (P.transpose() * pm.f).norm());
+    const Vec3& we = j.external_wrench;  // (F_x, F_y, M_z), here in the spring's (y, x, θ) order
+    const Vec3 w = SpringForce{we(wrench_axis::y), we(wrench_axis::x), we(wrench_axis::m)}.vec();
+    const Vec3 f = pm.f.vec();
+    const Vec2 residual = Jinv.transpose() * pm.T + P.transpose() * (f - w);
+    EXPECT_LT(residual.norm(), 1e-12 * (P.transpose() * f).norm());
     Mat2 fd;
     fd.col(0) = (lengths(j.geometry, {p.y + kFdStep, p.theta}) - lengths(j.geometry, {p.y - kFdStep, p.theta})) / (2 * kFdStep);
     fd.col(1) = (lengths(j.geometry, {p.y, p.theta + kFdStep}) - lengths(j.geometry, {p.y, p.theta - kFdStep})) / (2 * kFdStep);
-    const Vec2 fd_residual = fd.transpose() * pm.T + P.transpose() * (pm.f - w);
-    EXPECT_LT(fd_residual.norm(), 1e-6 * (P.transpose() * pm.f).norm());
+    const Vec2 fd_residual = fd.transpose() * pm.T + P.transpose() * (f - w);
+    EXPECT_LT(fd_residual.norm(), 1e-6 * (P.transpose() * f).norm());
   }
 }
 
@@ -90,12 +92,12 @@ TEST(Joint, StraightSpringTensionIsHalfTheAxialForceAlongEachCable) {
   const Spring s = paper_choice();
   for (double y : {0.035, 0.06, 0.095}) {
     const PoseMechanics pm = evaluate_pose(j, s, {}, Pose{y, 0.0});
-    const double expect = -pm.f.x() * pm.kin.l[0] / (2.0 * y);
+    const double expect = -pm.f.y * pm.kin.l[0] / (2.0 * y);
     EXPECT_GT(expect, 0.0);  // compression keeps both cables taut
     EXPECT_NEAR(pm.T.x(), expect, 1e-12 * expect);
     EXPECT_NEAR(pm.T.y(), expect, 1e-12 * expect);
     // f_y is the axial rate times the compression.
-    EXPECT_NEAR(pm.f.x(), axial_rate(s) * (y - s.H0), 1e-9 * std::abs(pm.f.x()));
+    EXPECT_NEAR(pm.f.y, axial_rate(s) * (y - s.H0), 1e-9 * std::abs(pm.f.y));
   }
 }
 
@@ -106,7 +108,7 @@ TEST(Joint, ExternalWrenchSuperposes) {
   const Vec2 T0 = evaluate_pose(j, s, {}, p).T;
   j.external_wrench = Vec3(0.0, -10.0, 0.0);  // a 10 N load pressing down on the platform
   const PoseMechanics pm = evaluate_pose(j, s, {}, p);
-  const Vec2 dT = cable_tensions(pm.kin, generalised_load(p, j.geometry.d, Vec3::Zero(), j.external_wrench));
+  const Vec2 dT = cable_tensions(pm.kin, generalised_load(p, j.geometry.d, SpringForce{}, j.external_wrench));
   EXPECT_LT((pm.T - (T0 + dT)).norm(), 1e-12 * T0.norm());
   // Pressing down relieves the cables in sum (they pull the platform down too).
   EXPECT_LT(pm.T.sum(), T0.sum());

@@ -73,7 +73,7 @@ WorkspaceLoads straight_loads(const Spring& s, double y, double F) {
   PoseMechanics pm;
   pm.kin.pose = {y, 0.0};
   pm.kin.x = 0.0;
-  pm.f = Vec3(-F, 0.0, 0.0);
+  pm.f = SpringForce{-F, 0.0, 0.0};  // f_y = −F: compression
   accumulate(&w, s, pm);
   return w;
 }
@@ -455,7 +455,7 @@ TEST(Manufacturing, InternalMomentsReproduceTheComplianceEnergy) {
           for (size_t i = 0; i < 24; ++i) {
             double a = 0.0, w = 0.0;
             gsl_integration_glfixed_point(0.0, 2.0 * kPi, i, &a, &w, gl.get());
-            const Vec3 m = internal_moments(n, R, p, end, f, k, a);
+            const Vec3 m = internal_moments(n, R, p, end, SpringForce::of(f), k, a);
             bend += w * R * (m(0) * m(0) + m(1) * m(1));
             tors += w * R * m(2) * m(2);
           }
@@ -472,7 +472,7 @@ TEST(Manufacturing, ModelStressOfAStraightSpringIsTheClassicalOne) {
   for (const Spring& s : {paper_choice(), paper_spring(5, 1, 0.02, 0.001)})
     for (double y : {0.035, 0.07, 0.095}) {
       const double F = 80.0, d = 2.0 * s.r, D = 2.0 * s.R;
-      const WireStress w = max_wire_stress(s, {y, 0.0}, Vec2(0.0, y), Vec3(-F, 0.0, 0.0));
+      const WireStress w = max_wire_stress(s, {y, 0.0}, Vec2(0.0, y), SpringForce{-F, 0.0, 0.0});
       const double classical = 8.0 * D * F / (kPi * d * d * d);
       EXPECT_LT(rel(w.tau_eq, classical), kRoundOff) << y;
       EXPECT_LT(rel(w.tau_torsion, classical), kRoundOff) << y;
@@ -487,9 +487,9 @@ TEST(Manufacturing, FastStressSearchMatchesTheBruteForceReference) {
   for (Pose p : {Pose{0.04, -0.3}, Pose{0.06, -0.9}, Pose{0.09, -1.45}})
     for (Vec3 f : {Vec3(-60, 10, 0.5), Vec3(-5, -20, -1.2), Vec3(30, 2, 0.05)}) {
       const Vec2 end(-(p.y - 0.025) * std::tan(p.theta), p.y);
-      const WireStress a = max_wire_stress(s, p, end, f);
-      const WireStress b = max_wire_stress_reference(s, p, end, f, 72);
-      const WireStress c = max_wire_stress_reference(s, p, end, f, 720);
+      const WireStress a = max_wire_stress(s, p, end, SpringForce::of(f));
+      const WireStress b = max_wire_stress_reference(s, p, end, SpringForce::of(f), 72);
+      const WireStress c = max_wire_stress_reference(s, p, end, SpringForce::of(f), 720);
       EXPECT_LT(rel(a.tau_eq, b.tau_eq), 1e-10) << p.theta;
       EXPECT_LT(rel(a.tau_eq, c.tau_eq), 1e-10) << p.theta;
       EXPECT_EQ(a.coil, b.coil);

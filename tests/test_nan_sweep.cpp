@@ -24,7 +24,7 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool finite(const PoseMechanics& pm) {
   return std::isfinite(pm.kin.x) && std::isfinite(pm.kin.l[0]) && std::isfinite(pm.kin.l[1]) && pm.T.allFinite() &&
-         pm.f.allFinite();
+         pm.f.vec().allFinite();
 }
 
 struct Case {

@@ -37,7 +37,7 @@ std::vector<double> figures(const PoseMechanics& pm) {
   v.insert(v.end(), pm.Kp.data(), pm.Kp.data() + pm.Kp.size());
   v.insert(v.end(), pm.K.data(), pm.K.data() + pm.K.size());
   v.insert(v.end(), pm.KJ.data(), pm.KJ.data() + pm.KJ.size());
-  const Vec3 f = pm.f;
+  const Vec3 f = pm.f.vec();
   v.insert(v.end(), f.data(), f.data() + 3);
   return v;
 }
@@ -136,7 +136,7 @@ TEST(PoseScratch, EveryKeyComponentIsPartOfTheKey) {
     compliance_parts(first.s.n, first.s.R, first.p, end, used);
     expect_bits(compliance_parts(second.s.n, second.s.R, second.p, end, used),
                 compliance_parts(second.s.n, second.s.R, second.p, end, own), what + " (compliance_parts)");
-    const Vec3 f(-80.0, -30.0, -0.5);
+    const SpringForce f{-80.0, -30.0, -0.5};  // f_y, f_x [N], m [N·m]
     for (int k = 0; k < coil_count(second.s.n); ++k) {
       coil_load(first.s.n, first.p, end, f, std::min(k, coil_count(first.s.n) - 1), used);
       expect_bits(coil_load(second.s.n, second.p, end, f, k, used), coil_load(second.s.n, second.p, end, f, k),

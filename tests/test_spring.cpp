@@ -10,6 +10,11 @@
 #include "springopt/spring.hpp"
 
 using namespace springopt;
+
+namespace {
+// Rows and columns of D in the spring's (y, x, θ) order (types.hpp, yxt).
+constexpr int Y = yxt::y, X = yxt::x, T = yxt::theta;
+}  // namespace
 using springopt::testing::paper_spring;
 
 namespace {
@@ -58,17 +63,17 @@ TEST(Spring, StraightSpringReproducesClassicalClosedForms) {
         opt.integral = how;
         const Mat3 D = compliance(s, Pose{L, 0.0}, Vec2(0.0, L), opt);
         const Mat3 H = haringx_compliance(s, L);
-        EXPECT_LT(rel(1.0 / D(0, 0), axial_rate(s)), kClosedForm);
-        EXPECT_LT(rel(1.0 / D(0, 0), s.G * std::pow(s.r, 4) / (4 * s.n * std::pow(s.R, 3))), kClosedForm);
-        EXPECT_LT(rel(D(2, 2), H(2, 2)), kClosedForm);
-        EXPECT_LT(rel(D(1, 2), H(1, 2)), kClosedForm);
-        EXPECT_LT(rel(D(2, 1), H(2, 1)), kClosedForm);
+        EXPECT_LT(rel(1.0 / D(Y, Y), axial_rate(s)), kClosedForm);
+        EXPECT_LT(rel(1.0 / D(Y, Y), s.G * std::pow(s.r, 4) / (4 * s.n * std::pow(s.R, 3))), kClosedForm);
+        EXPECT_LT(rel(D(T, T), H(T, T)), kClosedForm);
+        EXPECT_LT(rel(D(X, T), H(X, T)), kClosedForm);
+        EXPECT_LT(rel(D(T, X), H(T, X)), kClosedForm);
         // The discrete helix has an exact excess over the column's D_xx (its pitch makes
         // ∫(L − y)² sin²α differ from ½∫(L − y)²); docs/MODEL.md §3.3 derives it.
-        EXPECT_LT(rel(D(1, 1), H(1, 1) + helix_dxx_excess(s, L)), kClosedForm);
+        EXPECT_LT(rel(D(X, X), H(X, X) + helix_dxx_excess(s, L)), kClosedForm);
         // Lateral/axial and axial/rotation decouple in a straight spring.
-        EXPECT_LT(std::abs(D(0, 1)), 1e-12 * D.norm());
-        EXPECT_LT(std::abs(D(0, 2)), 1e-12 * D.norm());
+        EXPECT_LT(std::abs(D(Y, X)), 1e-12 * D.norm());
+        EXPECT_LT(std::abs(D(Y, T)), 1e-12 * D.norm());
       }
     }
 }
@@ -81,7 +86,7 @@ TEST(Spring, HelixExcessIsSmallAndVanishesLikeOneOverNSquared) {
   double prev = 0.0;
   for (int n : {5, 10, 20, 40}) {
     s.n = n;
-    const double ratio = helix_dxx_excess(s, L) / haringx_compliance(s, L)(1, 1);
+    const double ratio = helix_dxx_excess(s, L) / haringx_compliance(s, L)(X, X);
     EXPECT_GT(ratio, 0.0);
     EXPECT_LT(ratio, 0.04 / (n * n));
     if (prev > 0.0) EXPECT_NEAR(prev / ratio, 4.0, 1e-9);
@@ -89,7 +94,7 @@ TEST(Spring, HelixExcessIsSmallAndVanishesLikeOneOverNSquared) {
   }
   s.n = 100;
   const Mat3 D = compliance(s, Pose{L, 0.0}, Vec2(0.0, L));
-  EXPECT_LT(rel(D(1, 1), haringx_compliance(s, L)(1, 1)), kClosedForm);
+  EXPECT_LT(rel(D(X, X), haringx_compliance(s, L)(X, X)), kClosedForm);
 }
 
 TEST(Spring, ComplianceIsContinuousAsThetaTendsToZeroFromBelow) {
@@ -124,10 +129,10 @@ TEST(Spring, DisplacementMapAndForms) {
   const double d = 0.025, H0 = 0.105;
   const Mat32 P = displacement_map(p, d);
   const double t = std::tan(p.theta);
-  EXPECT_DOUBLE_EQ(P(1, 0), -t);
-  EXPECT_DOUBLE_EQ(P(1, 1), -(p.y - d) * (1 + t * t));
-  const Vec3 paper = spring_displacement(p, H0, d, DxForm::paper);
-  EXPECT_DOUBLE_EQ(paper(0), p.y - H0);
+  EXPECT_DOUBLE_EQ(P(yxt::x, pose_axis::y), -t);
+  EXPECT_DOUBLE_EQ(P(yxt::x, pose_axis::theta), -(p.y - d) * (1 + t * t));
+  const SpringDisplacement paper = spring_displacement(p, H0, d, DxForm::paper);
+  EXPECT_DOUBLE_EQ(paper.y, p.y - H0);
   // The two terms nearly cancel (-0.030786 and +0.030829 here, the sum 4.3e-5: ~3 digits
   // lost), so the sum's round-off is set by the terms, not by the result: each term takes
   // at most 4 roundings on either side (the library may use another angle routine for
@@ -135,10 +140,10 @@ TEST(Spring, DisplacementMapAndForms) {
   // on the result alone (EXPECT_DOUBLE_EQ, 4 ULP) passed with gcc by chance.
   const double term1 = -t * (p.y - H0), term2 = -(p.y - d) * (1 + t * t) * p.theta;
   const double eps = std::numeric_limits<double>::epsilon();
-  EXPECT_NEAR(paper(1), term1 + term2, 8.0 * eps * (std::abs(term1) + std::abs(term2)));
-  const Vec3 exact = spring_displacement(p, H0, d, DxForm::exact);
-  EXPECT_DOUBLE_EQ(exact(1), -(p.y - d) * t);
+  EXPECT_NEAR(paper.x, term1 + term2, 8.0 * eps * (std::abs(term1) + std::abs(term2)));
+  const SpringDisplacement exact = spring_displacement(p, H0, d, DxForm::exact);
+  EXPECT_DOUBLE_EQ(exact.x, -(p.y - d) * t);
   // At θ = 0 both forms agree: Δx = 0.
-  EXPECT_EQ(spring_displacement({0.06, 0.0}, H0, d, DxForm::paper),
-            spring_displacement({0.06, 0.0}, H0, d, DxForm::exact));
+  EXPECT_EQ(spring_displacement({0.06, 0.0}, H0, d, DxForm::paper).vec(),
+            spring_displacement({0.06, 0.0}, H0, d, DxForm::exact).vec());
 }

@@ -37,7 +37,7 @@ TEST(WireStressScratch, AReusedScratchGivesWhatAFreshOneGives) {
     const Spring s = paper_spring(n, 4, 0.015, 0.0015);
     for (double th : {-1.2, -0.4, 0.3}) {
       const Pose p{0.05, th};
-      const Vec3 f(-80.0, -30.0, -0.5);
+      const SpringForce f{-80.0, -30.0, -0.5};  // f_y, f_x [N], m [N·m]
       WireStressScratch fresh;
       const std::string what = "n = " + std::to_string(n) + ", theta = " + std::to_string(th);
       expect_same(max_wire_stress(s, p, end_of(p), f, reused), max_wire_stress(s, p, end_of(p), f, fresh), what);

@@ -81,8 +81,9 @@ Vec2 cable_tensions(const Kinematics& k, const Vec2& Q);
 
 /// Generalised force in (y, θ) the cables balance: Q = −Pᵀ f + Pᵀ w_ext,
 /// f = (f_y, f_x, m) on the spring end, w_ext = (F_x, F_y, M_z) on the platform.
-Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& external_wrench, PoseScratch& scratch);
-Vec2 generalised_load(Pose p, double d, const Vec3& f_spring, const Vec3& external_wrench);
+Vec2 generalised_load(Pose p, double d, const SpringForce& f_spring, const Vec3& external_wrench,
+                      PoseScratch& scratch);
+Vec2 generalised_load(Pose p, double d, const SpringForce& f_spring, const Vec3& external_wrench);
 
 /// Cartesian stiffness K_J (3×2, rows (F_x, F_y, M_z), columns (y, θ)), eq. (21):
 /// K_J = −[∂S/∂y T, ∂S/∂θ T] − S K_l J⁻¹.
@@ -94,7 +95,7 @@ struct PoseMechanics {
   Kinematics kin;
   Mat3 Kp = Mat3::Zero();  ///< D⁻¹, order (y, x, θ)
   Mat32 K = Mat32::Zero(); ///< K_p P, eq. (14)
-  Vec3 f = Vec3::Zero();   ///< generalised force on the spring end (f_y, f_x, m) [N, N, N·m]
+  SpringForce f;           ///< generalised force on the spring end: f.y, f.x [N], f.m [N·m]
   Vec2 T = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());  ///< NaN when singular
   StiffnessIndex spring;   ///< f from K
   bool has_joint_stiffness = false;

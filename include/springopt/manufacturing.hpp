@@ -147,12 +147,12 @@ class WireStressScratch {
 
 /// At `pose` with the spring end at `end` = O2 loaded by f (PoseMechanics::f), with the
 /// caller's scratch.
-WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const Vec3& f, WireStressScratch& scratch);
+WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, WireStressScratch& scratch);
 /// The same with a scratch of its own (allocates per call).
-WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const Vec3& f);
+WireStress max_wire_stress(const Spring& s, Pose pose, Vec2 end, const SpringForce& f);
 /// Reference path for tests: the same maximum from internal_moments() alone on an
 /// `alpha_points` grid per coil, each coil's best point refined by golden-section.
-WireStress max_wire_stress_reference(const Spring& s, Pose pose, Vec2 end, const Vec3& f,
+WireStress max_wire_stress_reference(const Spring& s, Pose pose, Vec2 end, const SpringForce& f,
                                      int alpha_points);
 
 /// Centre-line (arc) length of the bent spring s = y θ / sin θ [m] (y at θ = 0).

@@ -149,8 +149,8 @@ Mat32 displacement_map(Pose pose, double d, PoseScratch& scratch);
 Mat32 displacement_map(Pose pose, double d);
 
 /// Spring displacement (Δy, Δx, θ) from the free state, Δy = y − H0, with Δx per `form`.
-Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form, PoseScratch& scratch);
-Vec3 spring_displacement(Pose pose, double H0, double d, DxForm form);
+SpringDisplacement spring_displacement(Pose pose, double H0, double d, DxForm form, PoseScratch& scratch);
+SpringDisplacement spring_displacement(Pose pose, double H0, double d, DxForm form);
 
 // ---- Classical closed forms of the straight spring (length L = y, θ = 0) ----------------
 
@@ -178,7 +178,7 @@ double helix_dxx_excess(const Spring& s, double L);
 /// Σ_k ∫ M_tan² R dα = fᵀ·torsion·f. In α it has the closed-form structure
 /// M_rad = sin α·Z(α), M_ax = −R sin α·F_cx, M_tan = cos α·Z(α) − R F_cy, Z(α) = Z0 + s α F_cx.
 /// Preconditions: n ≥ 1, 0 ≤ k < coil_count(n), R > 0, pose.y > 0.
-Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const Vec3& f, int k, double alpha);
+Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const SpringForce& f, int k, double alpha);
 
 /// The law of the internal moment along coil k (docs/MODEL.md §3.2): with
 /// Z(α) = Z0 + s α F_cx, M_rad = sin α · Z, M_ax = −R sin α · F_cx, M_tan = cos α · Z − R F_cy.
@@ -190,7 +190,7 @@ struct CoilLoad {
   double F_cy = 0.0; ///< [N]
   double s = 0.0;    ///< pitch per radian of α [m]
 };
-CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k, PoseScratch& scratch);
-CoilLoad coil_load(double n, Pose pose, Vec2 end, const Vec3& f, int k);
+CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k, PoseScratch& scratch);
+CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k);
 
 }  // namespace springopt

@@ -73,7 +73,7 @@ nlohmann::json pose_to_json(const PoseMechanics& pm, Reason reason) {
   j["l"] = {pm.kin.l[0], pm.kin.l[1]};
   j["T"] = {number_or_null(pm.T.x()), number_or_null(pm.T.y())};
   j["singular"] = pm.kin.singular;
-  j["spring_force"] = {{"f_y", pm.f.x()}, {"f_x", pm.f.y()}, {"m", pm.f.z()}};
+  j["spring_force"] = {{"f_y", pm.f.y}, {"f_x", pm.f.x}, {"m", pm.f.m}};
   j["Kp"] = rows(pm.Kp);
   j["K"] = rows(pm.K);
   j["f"] = pm.spring.f;
