@@ -103,6 +103,9 @@ add_library(springopt_lib
   src/io/vendor.cpp
   src/io/expect.cpp
   src/io/search_parse.cpp
+  src/io/study.cpp
+  src/io/documents.cpp
+  src/io/problem_edit.cpp
 )
 add_library(springopt::springopt ALIAS springopt_lib)
 if(SPRINGOPT_HOT_FLAGS)
@@ -185,6 +188,13 @@ if(SPRINGOPT_BUILD_TESTS)
            COMMAND springopt check ${CMAKE_CURRENT_SOURCE_DIR}/problems/zhang2020-guard.json --quiet
                    --junit ${CMAKE_CURRENT_BINARY_DIR}/guard-zhang2020-guard.xml)
   set_tests_properties(Guard.PapersStudyAsPublished PROPERTIES TIMEOUT 600 LABELS slow)
+  # JSON only at the edges (docs/ARCHITECTURE.md): no nlohmann/json outside io/, and the
+  # public headers outside io/ compile without it.
+  add_test(NAME Layers.NoJsonOutsideIo
+           COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DGEN=${CMAKE_CURRENT_BINARY_DIR}/generated/include
+                   -DCXX=${CMAKE_CXX_COMPILER} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/layers_check
+                   "-DEIGEN=$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,|>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_layers.cmake)
   include(GoogleTest)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
   foreach(src ${test_sources})

@@ -8,26 +8,9 @@
 
 namespace springopt::py {
 
-pyb::object to_python(const nlohmann::json& j) {
-  switch (j.type()) {
-    case nlohmann::json::value_t::null: return pyb::none();
-    case nlohmann::json::value_t::boolean: return pyb::bool_(j.get<bool>());
-    case nlohmann::json::value_t::number_integer: return pyb::int_(j.get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return pyb::int_(j.get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float: return pyb::float_(j.get<double>());
-    case nlohmann::json::value_t::string: return pyb::str(j.get_ref<const std::string&>());
-    case nlohmann::json::value_t::array: {
-      pyb::list l;
-      for (const auto& v : j) l.append(to_python(v));
-      return std::move(l);
-    }
-    case nlohmann::json::value_t::object: {
-      pyb::dict d;
-      for (auto it = j.begin(); it != j.end(); ++it) d[pyb::str(it.key())] = to_python(it.value());
-      return std::move(d);
-    }
-    default: return pyb::none();  // binary, discarded: not produced by springopt
-  }
+pyb::object from_text(const std::string& json_text) {
+  static const pyb::object* loads = new pyb::object(pyb::module_::import("json").attr("loads"));  // never freed: lives as the module does
+  return (*loads)(json_text);
 }
 
 }  // namespace springopt::py

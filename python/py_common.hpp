@@ -1,11 +1,10 @@
-// Shared pieces of the Python module (python/*.cpp): JSON → Python conversion, the
+// Shared pieces of the Python module (python/*.cpp): a document's text → Python objects, the
 // validated problem wrapper, and the binders each file defines.
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
 
 #include "springopt/evaluate.hpp"
@@ -15,16 +14,16 @@ namespace springopt::py {
 
 namespace pyb = pybind11;
 
-/// A JSON value as the Python value json.loads would give (dict, list, str, int, float,
-/// bool, None). Cost: one Python object per JSON node.
-pyb::object to_python(const nlohmann::json& j);
+/// The Python value of a JSON document's text (an io/documents.hpp text): json.loads of it
+/// (dict, list, str, int, float, bool, None). Needs the GIL.
+pyb::object from_text(const std::string& json_text);
 
 /// A problem as Python sees it: its typed fields are read and written in place; before
 /// every computation `current()` rebuilds it from its document with the changed fields
 /// written in (so the library's own parser validates them, with the CLI's messages).
 struct PyProblem {
   Problem p;
-  nlohmann::json synced;  ///< the editable fields as last validated (editable_fields)
+  std::string synced;  ///< the editable fields as last validated (io/documents.hpp editable_fields_text)
   std::shared_ptr<const Problem> validated;  ///< a copy of p as last validated
 };
 
@@ -34,16 +33,9 @@ struct PyEvaluation {
   std::shared_ptr<const Problem> problem;
 };
 
-/// The fields Python may change, in the problem file's JSON form: name, description,
-/// joint {a, b, d, external_wrench}, cable, limits, spring {free_height}, model, design.
-nlohmann::json editable_fields(const Problem& p);
-
 /// The validated problem: re-parsed when an editable field changed since the last call
 /// (InputError naming the file, JSON path, value and rule, as the CLI gives it). Needs no GIL.
 std::shared_ptr<const Problem> current(PyProblem& pp);
-
-/// The problem's JSON document with the changed fields written in.
-nlohmann::json document(const PyProblem& pp);
 
 /// A design from Python: None (the problem's /design), a Design, or the CLI's text
 /// "n=10,material=4,R=0.015,r=0.0015" (parse_design, materials by id or name).

@@ -9,13 +9,13 @@
 #include <pybind11/stl.h>
 
 #include "py_common.hpp"
-#include "springopt/datasheet.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/figures.hpp"
 #include "springopt/types.hpp"
 #include "springopt/version.hpp"
+#include "springopt/io/documents.hpp"
+#include "springopt/text.hpp"
 #include "springopt/workspace.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt::py {
 
@@ -23,19 +23,10 @@ namespace {
 
 constexpr int kReasons = 8;  // Reason::feasible … Reason::tension_above_max
 
-/// The CLI's `evaluate` JSON: to_json(e) with the datasheet, version, problem file and model.
-nlohmann::json evaluate_json(const PyEvaluation& pe) {
-  nlohmann::json j = to_json(pe.e);
-  j["datasheet"] = to_json(datasheet(*pe.problem, pe.e));
-  j["springopt_version"] = SPRINGOPT_VERSION;
-  j["problem"] = pe.problem->file;
-  j["model"] = to_json(pe.problem->model);
-  return j;
-}
-
-/// One pose's figures: the CLI's `pose` JSON, and the matrices as numpy arrays.
+/// One pose's figures: the CLI's `pose` document (io/documents.hpp pose_text), and the
+/// matrices as numpy arrays.
 struct PyPose {
-  nlohmann::json j;
+  std::string text;
   PoseMechanics pm;
 };
 
@@ -67,9 +58,9 @@ pyb::array view(const std::shared_ptr<MapColumns>& cols, const std::vector<T>& d
 
 void check_pose_args(double y, double theta) {
   // The CLI's rules and messages (springopt pose --y --theta).
-  if (!(y > 0.0)) throw InputError("--y " + nlohmann::json(y).dump() + ": must be > 0 (height above the lower platform)");
+  if (!(y > 0.0)) throw InputError("--y " + json_number_text(y) + ": must be > 0 (height above the lower platform)");
   if (!(std::abs(theta) < 1.5707963267948966))
-    throw InputError("--theta " + nlohmann::json(theta).dump() + ": must satisfy |theta| < pi/2");
+    throw InputError("--theta " + json_number_text(theta) + ": must satisfy |theta| < pi/2");
 }
 
 int grid_arg(const char* name, long long v) {
@@ -106,7 +97,7 @@ void bind_evaluate(pyb::module_& m) {
         for (const FigureDef& f : figure_table()) d[f.name] = f.value(pe.e);
         return d;
       }, "{figure name: value} for every figure of docs/FIGURES.md")
-      .def("to_dict", [](const PyEvaluation& pe) { return to_python(evaluate_json(pe)); },
+      .def("to_dict", [](const PyEvaluation& pe) { return from_text(evaluation_text(*pe.problem, pe.e, -1)); },
            "The CLI's `springopt evaluate` JSON (docs/RESULTS-FORMAT.md), as Python objects.")
       .def("__repr__", [](const PyEvaluation& pe) {
         return "<springopt.Evaluation " + std::string(pyb::str(pyb::cast(pe.e.design))) + " A_w=" +
@@ -137,19 +128,20 @@ void bind_evaluate(pyb::module_& m) {
                       "(statics, docs/MODEL.md §2), the spring's Kp (3x3, order y, x, theta; eqs. 7-13) and K (3x2,\n"
                       "eq. 14), its index f, the joint's KJ (3x2, eq. 21) and fJ (eqs. 22-23), feasible and reason.\n"
                       "Attributes are the keys of to_dict() (the CLI's `springopt pose` JSON); Kp, K, KJ, l, T are numpy.")
-      .def("to_dict", [](const PyPose& p) { return to_python(p.j); })
+      .def("to_dict", [](const PyPose& p) { return from_text(p.text); })
       .def_property_readonly("Kp", [](const PyPose& p) { return matrix(p.pm.Kp); }, "[N/m, N, N m] 3x3, order (y, x, theta)")
       .def_property_readonly("K", [](const PyPose& p) { return matrix(p.pm.K); }, "K_p P (eq. 14), 3x2")
       .def_property_readonly("KJ", [](const PyPose& p) { return matrix(p.pm.KJ); }, "K_J (eq. 21), 3x2, rows Fx, Fy, Mz")
       .def_property_readonly("l", [](const PyPose& p) { return matrix(Vec2(p.pm.kin.l[0], p.pm.kin.l[1])).attr("ravel")(); }, "[m]")
       .def_property_readonly("T", [](const PyPose& p) { return matrix(p.pm.T).attr("ravel")(); }, "[N], NaN when singular")
       .def("__getattr__", [](const PyPose& p, const std::string& name) -> pyb::object {
-        if (!p.j.contains(name)) throw pyb::attribute_error("PoseResult has no attribute '" + name + "'");
-        return to_python(p.j.at(name));
+        const pyb::dict d = from_text(p.text);
+        if (!d.contains(name)) throw pyb::attribute_error("PoseResult has no attribute '" + name + "'");
+        return d[pyb::str(name)];
       })
       .def("__dir__", [](const PyPose& p) {
         pyb::list l;
-        for (auto it = p.j.begin(); it != p.j.end(); ++it) l.append(it.key());
+        for (const auto& kv : pyb::dict(from_text(p.text))) l.append(kv.first);
         for (const char* k : {"Kp", "K", "KJ", "l", "T", "to_dict"}) l.append(k);
         return l;
       });
@@ -164,9 +156,7 @@ void bind_evaluate(pyb::module_& m) {
         const Spring s = make_spring(*p, d, where);
         PyPose out;
         out.pm = evaluate_pose(p->joint, s, p->model.spring, Pose{y, theta}, true);
-        out.j = pose_to_json(out.pm, classify(p->limits, out.pm));
-        out.j["design"] = to_json(d);
-        out.j["model"] = to_json(p->model);
+        out.text = pose_text(*p, d, out.pm, -1);
         return out;
       },
       arg("problem"), arg("design").none(true), arg("y"), arg("theta"),

@@ -1,81 +1,27 @@
 // Problem, its parts and Design for Python: load_problem, fields read and written in place,
 // validation by the library's parser before each computation (py_common.hpp).
-#include <filesystem>
 
 #include <pybind11/stl.h>
 
 #include "py_common.hpp"
-#include "springopt/io/json_util.hpp"
+#include "springopt/io/documents.hpp"
+#include "springopt/io/load.hpp"
 #include "springopt/results.hpp"
 #include "springopt/types.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt::py {
 
 namespace {
-
-nlohmann::json design_object(const Design& d) {
-  nlohmann::json j = {{"n", whole_or_number(d.n)}, {"material", d.material}, {"R", d.R}, {"r", d.r}};
-  if (d.H0) j["H0"] = *d.H0;
-  if (!d.part.empty()) j["part"] = d.part;
-  return j;
-}
 
 const char* dx_form_name(DxForm f) { return f == DxForm::exact ? "exact" : "paper"; }
 const char* integral_name(CoilIntegral c) { return c == CoilIntegral::gauss_legendre ? "gauss_legendre" : "closed_form"; }
 
 }  // namespace
 
-nlohmann::json editable_fields(const Problem& p) {
-  const JointGeometry& g = p.joint.geometry;
-  const Vec3& w = p.joint.external_wrench;
-  const Limits& l = p.limits;
-  nlohmann::json j;
-  j["name"] = p.name;
-  j["description"] = p.description;
-  j["joint"] = {{"a", g.a}, {"b", g.b}, {"d", g.d}};
-  if (!(w[0] == 0 && w[1] == 0 && w[2] == 0)) j["joint"]["external_wrench"] = {{"F_x", w[0]}, {"F_y", w[1]}, {"M_z", w[2]}};
-  j["cable"] = {{"E_c", p.joint.cable.E_c}, {"A_c", p.joint.cable.A_c}, {"l_cw", p.joint.cable.l_cw}};
-  j["limits"] = {{"T_min", l.T_min}, {"T_max", l.T_max}, {"l_min", l.l_min}, {"x_min", l.x_min}, {"x_max", l.x_max},
-                 {"theta_min", l.theta_min}, {"theta_max", l.theta_max}, {"y_min", l.y_min}, {"y_max", l.y_max}};
-  j["spring"] = {{"free_height", p.free_height}};
-  j["model"] = to_json(p.model);
-  j["design"] = p.design ? design_object(*p.design) : nlohmann::json();
-  return j;
-}
-
-namespace {
-/// Writes into `doc` the leaves of `now` that differ from `was`, so that the document keeps
-/// every value that did not change as its file wrote it (300, not 300.0, in messages).
-void write_changes(nlohmann::json& doc, const nlohmann::json& now, const nlohmann::json& was) {
-  for (auto it = now.begin(); it != now.end(); ++it) {
-    const std::string& k = it.key();
-    const bool had = was.is_object() && was.contains(k);
-    if (had && was.at(k) == it.value()) continue;
-    if (it.value().is_null()) doc.erase(k);
-    else if (it.value().is_object() && had && was.at(k).is_object() && doc.contains(k) && doc.at(k).is_object())
-      write_changes(doc[k], it.value(), was.at(k));
-    else doc[k] = it.value();
-  }
-  if (was.is_object())  // a key that is no longer written (an external wrench set back to zero)
-    for (auto it = was.begin(); it != was.end(); ++it)
-      if (!now.contains(it.key())) doc.erase(it.key());
-}
-}  // namespace
-
-nlohmann::json document(const PyProblem& pp) {
-  nlohmann::json doc = problem_document(pp.p);
-  write_changes(doc, editable_fields(pp.p), pp.synced);
-  return doc;
-}
-
 std::shared_ptr<const Problem> current(PyProblem& pp) {
-  if (pp.validated && editable_fields(pp.p) == pp.synced) return pp.validated;
-  const std::string dir = std::filesystem::path(pp.p.file).parent_path().string();
-  Problem fresh = parse_problem(document(pp), pp.p.file, dir);
-  fresh.file = pp.p.file;
-  pp.p = std::move(fresh);
-  pp.synced = editable_fields(pp.p);
+  if (pp.validated && editable_fields_text(pp.p) == pp.synced) return pp.validated;
+  pp.p = reparse_edited(pp.p, pp.synced);
+  pp.synced = editable_fields_text(pp.p);
   pp.validated = std::make_shared<const Problem>(pp.p);
   return pp.validated;
 }
@@ -113,7 +59,7 @@ void bind_problem(pyb::module_& m) {
       .def_readwrite("r", &Design::r, "wire radius [m]")
       .def_readwrite("H0", &Design::H0, "free height [m], or None for the problem's spring.free_height")
       .def_readonly("part", &Design::part, "stock-list part id ('' otherwise)")
-      .def("to_dict", [](const Design& d) { return to_python(to_json(d)); }, "The design as the CLI's JSON writes it.")
+      .def("to_dict", [](const Design& d) { return from_text(design_text_json(d, -1)); }, "The design as the CLI's JSON writes it.")
       .def("__repr__", [](const Design& d) { return "springopt.Design('" + design_text(d) + "')"; })
       .def("__str__", [](const Design& d) { return design_text(d); });
 
@@ -200,8 +146,8 @@ void bind_problem(pyb::module_& m) {
                     [](PyProblem& pp, std::optional<Design> d) { pp.p.design = std::move(d); },
                     "the problem's /design (a copy: assign a Design to change it), or None")
       .def_property_readonly("materials", [](const PyProblem& pp) { return pp.p.materials; }, "the material catalogue (copies)")
-      .def_property_readonly("has_search", [](const PyProblem& pp) { return problem_document(pp.p).contains("search"); })
-      .def("to_dict", [](const PyProblem& pp) { return to_python(document(pp)); },
+      .def_property_readonly("has_search", [](const PyProblem& pp) { return document_has(pp.p, "search"); })
+      .def("to_dict", [](const PyProblem& pp) { return from_text(edited_document_text(pp.p, pp.synced, -1)); },
            "The problem's JSON document with the changed fields written in.")
       .def("validate", [](PyProblem& pp) { current(pp); }, "Raises InputError if a changed field breaks a rule.")
       .def("__repr__", [](const PyProblem& pp) { return "springopt.Problem('" + pp.p.file + "', name='" + pp.p.name + "')"; });
@@ -210,7 +156,7 @@ void bind_problem(pyb::module_& m) {
       "load_problem",
       [](const std::string& path) {
         PyProblem pp{load_problem(path), {}, nullptr};
-        pp.synced = editable_fields(pp.p);
+        pp.synced = editable_fields_text(pp.p);
         pp.validated = std::make_shared<const Problem>(pp.p);
         return pp;
       },

@@ -8,10 +8,10 @@
 #include "../src/cli/progress.hpp"
 #include "py_common.hpp"
 #include "springopt/expect.hpp"
-#include "springopt/io/results.hpp"
+#include "springopt/io/documents.hpp"
+#include "springopt/io/load.hpp"
 #include "springopt/search.hpp"
 #include "springopt/types.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt::py {
 
@@ -20,11 +20,15 @@ namespace {
 struct PyResults {
   std::shared_ptr<const Problem> problem;
   Results res;  // run_study's, without the cancel hook
-  mutable std::optional<nlohmann::json> doc;
+  mutable std::optional<std::string> text;  // the results document on one line, made once
 
-  const nlohmann::json& json() const {
-    if (!doc) doc = to_json(res);
-    return *doc;
+  const std::string& json_text() const {
+    if (!text) text = results_text(res, -1);
+    return *text;
+  }
+  pyb::object part(const char* key) const {  // a top-level part of the document, or None
+    const pyb::dict d = from_text(json_text());
+    return d.contains(key) ? pyb::object(d[key]) : pyb::object(pyb::none());
   }
   pyb::object at(std::size_t i) const { return pyb::cast(PyEvaluation{res.outcome.evaluations.at(i), problem}); }
   pyb::list list(const std::vector<std::size_t>& ids) const {
@@ -87,15 +91,13 @@ void bind_study(pyb::module_& m) {
         for (const Objective& o : r.res.study.objectives) l.append(pyb::make_tuple(o.figure, o.maximise ? "max" : "min"));
         return l;
       }, "[(figure, 'max' | 'min')] of the front")
-      .def_property_readonly("stages", [](const PyResults& r) { return to_python(r.json().at("stages")); },
+      .def_property_readonly("stages", [](const PyResults& r) { return r.part("stages"); },
                              "the stages as the results file writes them")
-      .def_property_readonly("reference", [](const PyResults& r) {
-        return r.json().contains("reference") ? to_python(r.json().at("reference")) : pyb::object(pyb::none());
-      }, "where the problem's reference design stands (as the results file writes it), or None")
+      .def_property_readonly("reference", [](const PyResults& r) { return r.part("reference"); }, "where the problem's reference design stands (as the results file writes it), or None")
       .def_property_readonly("wall_s", [](const PyResults& r) { return r.res.outcome.wall_s; }, "wall time of the search [s]")
       .def("summary", [](const PyResults& r) { return summary(r.res); }, "The CLI's summary lines.")
-      .def("to_dict", [](const PyResults& r) { return to_python(r.json()); })
-      .def("to_json", [](const PyResults& r, int indent) { return r.json().dump(indent) + "\n"; }, arg("indent") = 1,
+      .def("to_dict", [](const PyResults& r) { return from_text(r.json_text()); })
+      .def("to_json", [](const PyResults& r, int indent) { return results_text(r.res, indent); }, arg("indent") = 1,
            "The results file text, as `springopt optimise --out` writes it (indent 1).");
 
   m.def(
@@ -103,8 +105,7 @@ void bind_study(pyb::module_& m) {
       [](PyProblem& pp, int threads, bool progress) {
         PyResults r;
         r.problem = current(pp);
-        const nlohmann::json doc = problem_document(*r.problem);
-        if (!doc.contains("search"))
+        if (!document_has(*r.problem, "search"))
           throw InputError(r.problem->file + ": /search: value (missing): optimise needs a search section");
         const SearchSpec spec = parse_search(*r.problem);
         if (threads < 0 || threads > 1024)
@@ -161,8 +162,7 @@ void bind_study(pyb::module_& m) {
       [](const PyResults& r, std::vector<std::string> expectations, bool file_expectations) {
         const Problem& p = *r.problem;
         std::vector<Expectation> ex;
-        const nlohmann::json doc = problem_document(p);
-        if (file_expectations && doc.contains("expect")) ex = parse_expectations(doc.at("expect"), p, p.file, "/expect");
+        if (file_expectations) ex = problem_expectations(p, p.file);
         for (std::size_t i = 0; i < expectations.size(); ++i)
           ex.push_back(parse_expectation_text(expectations[i], p, static_cast<int>(i + 1)));
         if (ex.empty()) throw InputError(p.file + ": nothing to check: no /expect block and no --expect");

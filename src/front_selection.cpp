@@ -9,7 +9,6 @@
 #include "springopt/pareto.hpp"
 #include "springopt/pareto_metrics.hpp"
 #include "springopt/text.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {
@@ -54,16 +53,6 @@ std::string objectives_text(const SearchSpec& s) {
 }
 
 }  // namespace
-
-void check_front_rule(const SearchSpec& s, const JsonObject& sel) {
-  if (s.selection.kind == SelectionRule::Kind::lexicographic) return;
-  if (s.method == Method::staged) sel.fail("rule", "a front rule needs one final set; staged searches select lexicographically");
-  if (s.selection.epsilon_front)
-    for (const Objective& o : s.objectives)
-      if (!figure_has_error(o.figure))
-        sel.fail("front", "\"epsilon\" needs an error estimate for every objective; " + o.figure +
-                              " has none (docs/FIGURES.md)");
-}
 
 std::vector<double> objective_vector(const SearchSpec& s, const Evaluation& e) {
   std::vector<double> v;
@@ -198,50 +187,6 @@ FrontSummary front_summary(const SearchSpec& s, const SearchOutcome& out) {
       f.rank_correlations.push_back(c);
     }
   return f;
-}
-
-nlohmann::json front_json(const SearchSpec& s, const SearchOutcome& out) {
-  using nlohmann::json;
-  const FrontSummary f = front_summary(s, out);
-  auto num_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };
-  json j;
-  j["objectives"] = json::array();
-  for (const Objective& o : s.objectives) j["objectives"].push_back({{"figure", o.figure}, {"sense", o.maximise ? "max" : "min"}});
-  j["of"] = f.of;
-  j["members"] = f.members;
-  json dominated = json::array();
-  for (const auto& [m, i] : f.dominated_by) dominated.push_back({{"member", m}, {"dominated_by", i}});
-  j["dominated_by_designs_outside_it"] = dominated;
-  if (!f.members.empty()) {
-    j["knee"] = f.knee ? json(*f.knee) : json();
-    if (!f.knee) j["knee_note"] = f.knee_note;
-    j["compromise"] = *f.compromise;
-  } else {
-    j["knee"] = nullptr;
-    j["compromise"] = nullptr;
-  }
-  if (f.hypervolume) {
-    const FrontSummary::Hypervolume& h = *f.hypervolume;
-    j["hypervolume"] = {{"value", h.value},
-                        {"reference", h.reference},
-                        {"reference_source", h.declared ? "declared in /objectives/*/reference"
-                                                        : "derived: the front's nadir moved by 10 % of its range"},
-                        {"algorithm", h.algorithm}};
-  } else {
-    j["hypervolume"] = nullptr;
-  }
-  if (f.epsilon_front) {
-    j["epsilon_front"] = *f.epsilon_front;
-  } else {
-    j["epsilon_front"] = nullptr;
-    j["epsilon_front_note"] = f.epsilon_front_note;
-  }
-  json corr = json::array();
-  for (const FrontSummary::Correlation& c : f.rank_correlations)
-    corr.push_back({{"a", c.a}, {"b", c.b}, {"designs", c.designs}, {"spearman", num_or_null(c.spearman)},
-                    {"kendall_tau_b", num_or_null(c.kendall_tau_b)}});
-  j["rank_correlations"] = corr;
-  return j;
 }
 
 }  // namespace springopt

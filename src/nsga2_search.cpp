@@ -12,7 +12,6 @@
 #include <memory>
 
 #include "springopt/front_selection.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {
@@ -92,31 +91,6 @@ struct CatalogueBfe {
 
 }  // namespace
 
-void parse_nsga2(const JsonObject& so, SearchSpec* s) {
-  if (!so.has("nsga2")) return;
-  if (s->method != Method::nsga2) so.fail("nsga2", "only a search with \"method\": \"nsga2\" has NSGA-II settings");
-  const JsonObject o = so.object("nsga2");
-  o.allow_only({"population", "max_evaluations", "max_generations", "seed", "cr", "eta_c", "m", "eta_m"});
-  Nsga2Spec& n = s->nsga2;
-  n.population = o.integer("population", n.population);
-  if (n.population < 8 || n.population > 4096 || n.population % 4) o.fail("population", "must be a multiple of 4 in [8, 4096]");
-  n.max_evaluations = o.integer("max_evaluations", n.max_evaluations);
-  if (n.max_evaluations < 1 || n.max_evaluations > 10000000) o.fail("max_evaluations", "must be in [1, 10000000]");
-  n.max_generations = o.integer("max_generations", n.max_generations);
-  if (n.max_generations < 1 || n.max_generations > 1000000) o.fail("max_generations", "must be in [1, 1000000]");
-  const int seed = o.integer("seed", static_cast<int>(n.seed));
-  if (seed < 0) o.fail("seed", "must be >= 0");
-  n.seed = static_cast<unsigned>(seed);
-  n.cr = o.number("cr", n.cr);
-  if (!(n.cr >= 0.0 && n.cr < 1.0)) o.fail("cr", "must be in [0, 1)");
-  n.eta_c = o.number("eta_c", n.eta_c);
-  if (!(n.eta_c >= 1.0 && n.eta_c < 100.0)) o.fail("eta_c", "must be in [1, 100)");
-  n.m = o.number("m", n.m);
-  if (!(n.m >= 0.0 && n.m <= 1.0)) o.fail("m", "must be in [0, 1]");
-  n.eta_m = o.number("eta_m", n.eta_m);
-  if (!(n.eta_m >= 1.0 && n.eta_m < 100.0)) o.fail("eta_m", "must be in [1, 100)");
-}
-
 std::vector<std::size_t> run_nsga2(const SearchSpec& s, const RunOptions& o, SearchOutcome* out,
                                    const std::function<std::vector<std::size_t>(const std::vector<Design>&)>& add) {
   require_valid(s.nsga2, "run_nsga2", "NSGA-II settings");
@@ -145,18 +119,6 @@ std::vector<std::size_t> run_nsga2(const SearchSpec& s, const RunOptions& o, Sea
     out->nsga2_history.push_back({static_cast<int>(out->evaluations.size()), sh->calls});
   }
   return sh->asked;
-}
-
-nlohmann::json nsga2_json(const SearchSpec& s, const SearchOutcome& out) {
-  nlohmann::json h = nlohmann::json::array();
-  for (const auto& [u, c] : out.nsga2_history) h.push_back({u, c});
-  return {{"population", s.nsga2.population}, {"seed", s.nsga2.seed},
-          {"max_evaluations", s.nsga2.max_evaluations}, {"max_generations", s.nsga2.max_generations},
-          {"generations", out.nsga2_history.empty() ? 0 : out.nsga2_history.size() - 1},
-          {"unique_evaluations", out.nsga2_history.empty() ? 0 : out.nsga2_history.back().first},
-          {"fitness_calls", out.nsga2_history.empty() ? 0 : out.nsga2_history.back().second},
-          {"counted", "unique_evaluations: designs evaluated by the model (each once, cached by design key); "
-                      "fitness_calls: what NSGA-II asked for, repeats included"}};
 }
 
 }  // namespace springopt

@@ -5,9 +5,7 @@
 #include <cmath>
 #include <map>
 
-#include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {
@@ -153,20 +151,6 @@ std::vector<FigureConstraint> default_constraints(bool on, const std::vector<Fig
     out.push_back(c);
   }
   return out;
-}
-
-nlohmann::json to_json(const Exclusion& x) {
-  nlohmann::json j = {{"kind", x.kind},       {"name", x.name},         {"value", number_or_null(x.value)},
-                      {"limit", number_or_null(x.limit)}, {"relation", x.relation}, {"status", x.status},
-                      {"rule", x.rule},       {"source", x.source}};
-  if (!x.unit.empty()) j["unit"] = x.unit;
-  return j;
-}
-
-nlohmann::json to_json(const std::vector<Exclusion>& xs) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const Exclusion& x : xs) a.push_back(to_json(x));
-  return a;
 }
 
 }  // namespace springopt

@@ -7,11 +7,8 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
-#include "springopt/io/expect.hpp"
-#include "springopt/io/json_util.hpp"
-#include "springopt/io/problem.hpp"
-#include "springopt/io/results.hpp"
-#include "springopt/io/run_record.hpp"
+#include "springopt/io/documents.hpp"
+#include "springopt/output_file.hpp"
 
 namespace springopt::cli {
 int run_check(int argc, char** argv) {
@@ -34,36 +31,19 @@ int run_check(int argc, char** argv) {
   if (a.positional.size() != 1)
     throw InputError("expected exactly one PROBLEM.json or RESULTS.json argument (see springopt check --help)");
   const std::string file = a.positional[0];
-  const nlohmann::json doc = read_json_file(file);
-  const bool is_results = doc.is_object() && doc.contains("format") && (doc.at("format") == kResultsFormat || doc.at("format") == kResultsFormatV1);
-  if (is_results && a.value("out")) throw InputError("--out: only a PROBLEM.json is run; " + file + " is a results file");
-
-  RebuiltRun run;
-  nlohmann::json expect_block;
-  std::string expect_where = file;
-  if (is_results) {
-    run = rebuild_from_results(load_results(file));  // format, required fields, then the problem
-    const nlohmann::json& pd = doc.at("problem").at("document");
-    if (pd.contains("expect")) expect_block = pd.at("expect"), expect_where = file + " (embedded problem)";
-  } else {
-    run.problem = problem_of_file(doc, file);
-    if (!doc.contains("search")) throw InputError(file + ": /search: value (missing): check runs the search the problem declares");
-    run.spec = parse_study(doc, run.problem);
-    if (doc.contains("expect")) expect_block = doc.at("expect");
-  }
-  std::vector<Expectation> ex;
-  if (!expect_block.is_null() && !a.flag("no-file-expectations"))
-    ex = parse_expectations(expect_block, run.problem, expect_where, "/expect");
+  CheckSubject sub = load_check_subject(file, !a.flag("no-file-expectations"), a.value("out").has_value());
+  RebuiltRun& run = sub.run;
+  std::vector<Expectation> ex = std::move(sub.expectations);
   for (std::size_t i = 0; i < texts.size(); ++i) ex.push_back(parse_expectation_text(texts[i], run.problem, static_cast<int>(i + 1)));
   if (ex.empty()) throw InputError(file + ": nothing to check: no /expect block and no --expect");
 
-  nlohmann::json results;
-  if (!is_results) {  // all input is validated; now the work
+  std::string results;  // the results text written with --out
+  if (!sub.is_results) {  // all input is validated; now the work
     RunOptions ro;
     ro.threads = a.integer("threads", 1, 1024).value_or(0);
     ro.progress = stderr_progress(a.flag("quiet"));
     Results r = run_study(run.problem, run.spec, ro);
-    if (a.value("out")) results = to_json(r);
+    if (a.value("out")) results = results_text(r);
     run.out = std::move(r.outcome);
   }
   const std::vector<Verdict> v = check_expectations(ex, run.spec, run.out);
@@ -78,11 +58,10 @@ int run_check(int argc, char** argv) {
                            " known disagreements (reported, not failing)\n";
   if (auto j = a.value("junit")) write_file_atomically(*j, junit_xml(v, run.problem.name));
   if (auto o = a.value("out")) {
-    const std::string out_text = results.dump(1) + "\n";
-    write_file_atomically(*o, out_text);
+    write_file_atomically(*o, results);
     RunOptions ro;
     ro.threads = a.integer("threads", 1, 1024).value_or(0);
-    write_file_atomically(run_record_file(*o), optimise_run_record(run.out, ro, out_text).dump(1) + "\n");
+    write_file_atomically(run_record_file(*o), optimise_run_record_text(run.out, ro, results));
   }
   std::fwrite(text.data(), 1, text.size(), stdout);
   return failing ? 1 : 0;

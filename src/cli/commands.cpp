@@ -9,14 +9,12 @@
 
 #include "args.hpp"
 #include "progress.hpp"
-#include "springopt/datasheet.hpp"
 #include "springopt/evaluate.hpp"
-#include "springopt/io/json_util.hpp"
+#include "springopt/io/documents.hpp"
+#include "springopt/io/load.hpp"
+#include "springopt/output_file.hpp"
 #include "springopt/problem.hpp"
-#include "springopt/io/results.hpp"
-#include "springopt/io/run_record.hpp"
 #include "springopt/search.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt::cli {
 
@@ -110,24 +108,14 @@ DesignArgs design_args(int argc, char** argv, const char* cmd, std::set<std::str
   return {std::move(a), std::move(sub)};
 }
 
-// Writes a per-design command's JSON with the model it was computed with; exit code 0.
-int emit_with_model(const Args& a, const Problem& p, nlohmann::json j) {
-  j["model"] = to_json(p.model);
-  emit(a, j.dump(2) + "\n");
-  return 0;
-}
-
 // ---- evaluate --------------------------------------------------------------------------
 
 int run_evaluate(int argc, char** argv) {
   const auto [a, sub] = design_args(argc, argv, "evaluate", {"part"});
   const Problem& p = sub.problem;
   const Evaluation e = evaluate_design(p, sub.design, sub.where);
-  nlohmann::json j = to_json(e);
-  j["datasheet"] = to_json(datasheet(p, e));
-  j["springopt_version"] = SPRINGOPT_VERSION;
-  j["problem"] = p.file;
-  return emit_with_model(a, p, std::move(j));
+  emit(a, evaluation_text(p, e, 2));
+  return 0;
 }
 
 // ---- pose ------------------------------------------------------------------------------
@@ -142,9 +130,8 @@ int run_pose(int argc, char** argv) {
     throw InputError("--theta " + *a.value("theta") + ": must satisfy |theta| < pi/2");
   const Spring s = make_spring(p, sub.design, sub.where);
   const PoseMechanics pm = evaluate_pose(p.joint, s, p.model.spring, Pose{*y, *theta}, true);
-  nlohmann::json j = pose_to_json(pm, classify(p.limits, pm));
-  j["design"] = to_json(sub.design);
-  return emit_with_model(a, p, std::move(j));
+  emit(a, pose_text(p, sub.design, pm, 2));
+  return 0;
 }
 
 // ---- map -------------------------------------------------------------------------------
@@ -195,11 +182,10 @@ int run_optimise(int argc, char** argv) {
     ro.shard_count = static_cast<int>(*n);
   }
   const Results r = run_study(p, spec, ro);
-  const std::string text = to_json(r).dump(1) + "\n";
+  const std::string text = results_text(r);
   emit(a, text);
-  if (auto file = a.value("out")) {  // threads and timings go beside the result (run_record.hpp)
-    const nlohmann::json run = optimise_run_record(r.outcome, ro, text);
-    write_file_atomically(run_record_file(*file), run.dump(1) + "\n");
+  if (auto file = a.value("out")) {  // threads and timings go beside the result (io/run_record.hpp)
+    write_file_atomically(run_record_file(*file), optimise_run_record_text(r.outcome, ro, text));
     std::fputs(summary(r, r.outcome.wall_s).c_str(), stdout);
   }
   return 0;
@@ -217,11 +203,10 @@ int run_merge(int argc, char** argv) {
   ro.recreate_problem = false;  // merge checks the record first, then re-creates it once
   for (const std::string& f : a.positional) parts.push_back(load_results(f, ro));
   const Results r = merge(std::move(parts));
-  const std::string text = to_json(r).dump(1) + "\n";
+  const std::string text = results_text(r);
   emit(a, text);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const nlohmann::json run = merge_run_record(a.positional, wall, text);
-  write_file_atomically(run_record_file(*a.value("out")), run.dump(1) + "\n");
+  write_file_atomically(run_record_file(*a.value("out")), merge_run_record_text(a.positional, wall, text));
   std::fputs(summary(r, wall).c_str(), stdout);
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "springopt/expect.hpp"
+#include "springopt/io/documents.hpp"
 
 namespace springopt {
 
@@ -18,14 +19,6 @@ namespace springopt {
 std::vector<Expectation> parse_expectations(const nlohmann::json& array, const Problem& p,
                                             const std::string& where, const std::string& path);
 
-/// Parses one expectation given on the command line, e.g.
-///   "selected n=10,material=4,R=0.015,r=0.0015"
-///   "in_optimal_set n=10,material=4,R=0.015,r=0.0015"
-///   "not_in_optimal_set …", "not_selected …", "runner_up …"
-///   "within_margin n=…  A_w relative 0.003" (tie kinds: error_estimate, relative V, absolute V, none)
-///   "passes_checks n=…", "figure_range A_w 0.039 0.040" (the selected design)
-/// `index` numbers it in messages ("--expect 2"). It is turned into the JSON of one "expect"
-/// item and read by parse_expectations. Throws InputError.
-Expectation parse_expectation_text(const std::string& text, const Problem& p, int index);
+// parse_expectation_text, the command line's form of one expectation, is in io/documents.hpp.
 
 }  // namespace springopt

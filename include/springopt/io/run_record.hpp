@@ -11,15 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "springopt/io/documents.hpp"
 #include "springopt/search.hpp"
 
 namespace springopt {
 
 constexpr const char* kRunRecordFormat = "springopt-run/1";
 
-/// The record's file for a results file: "R.json" -> "R.json.run" (not "*.json", so that
-/// `springopt merge parts/*.json` never takes a record for a part).
-std::string run_record_file(const std::string& results_file);
+// run_record_file (the record's file name) is in io/documents.hpp.
 
 /// The record of an `optimise` run: threads, shard, wall time, evaluation times by design
 /// id (in seconds) and the SHA-256 of the results text it goes with.

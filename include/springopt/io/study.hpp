@@ -1,8 +1,7 @@
 // The JSON side of the study's modules, declared here so that their headers need no JSON:
 // the /search/nsga2 and /selection checks that read the problem document, and the
 // "front", "search/nsga2" and reasons parts of a results file (docs/RESULTS-FORMAT.md).
-// Defined beside the computations they write (nsga2_search.cpp, front_selection.cpp,
-// reasons.cpp) until those parts move into src/io/.
+// Defined in src/io/study.cpp.
 #pragma once
 
 #include <vector>

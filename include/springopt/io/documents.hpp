@@ -1,0 +1,128 @@
+// The io layer as the edges see it: the CLI's commands and the Python module read and write
+// whole documents through these functions, in typed values and text, and never see JSON.
+// Every text here is a JSON document, written by the io layer's to_json functions (the
+// other io/ headers) and formatted by nlohmann's dump: `indent` < 0 gives one line, n >= 0
+// n spaces a level; the text ends in a newline. Defined in src/io/documents.cpp and
+// src/io/problem_edit.cpp.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "springopt/expect.hpp"
+#include "springopt/problem.hpp"
+#include "springopt/results.hpp"
+#include "springopt/search.hpp"
+#include "springopt/workspace.hpp"
+
+namespace springopt {
+
+// ---- outputs of the per-design commands ----------------------------------------------------
+
+/// `springopt evaluate`'s document (docs/RESULTS-FORMAT.md): the evaluation e of a design of
+/// `p`, its data sheet, springopt's version, p.file and p.model.
+std::string evaluation_text(const Problem& p, const Evaluation& e, int indent);
+
+/// `springopt pose`'s document: the mechanics pm of design d at one pose, its class under
+/// p.limits (the reason), the design and p.model.
+std::string pose_text(const Problem& p, const Design& d, const PoseMechanics& pm, int indent);
+
+/// A design as a results file writes it: {n, material, R, r, H0?, part?, Rm?, vendor?}.
+std::string design_text_json(const Design& d, int indent);
+
+// ---- results and run records ---------------------------------------------------------------
+
+/// The results file's text: `springopt optimise --out` writes results_text(r, 1).
+std::string results_text(const Results& r, int indent = 1);
+
+/// How a reader obtains the problem of a results file.
+struct ResultsReadOptions {
+  /// Load this problem file instead of the recorded document (InputError if it fails:
+  /// the user named it); a note says when it differs from the record.
+  std::optional<std::string> problem_file;
+  /// Resolve the recorded document's catalogues against the recorded absolute folder
+  /// (/problem/folder, as merge does: the parts come from one machine) instead of the
+  /// folder of /problem/file from the current directory (report and check: a results file
+  /// travels with its checkout).
+  bool recorded_folder = false;
+  /// When the problem cannot be re-created: true gives Results::problem = nullopt with a
+  /// note; false throws the InputError.
+  bool problem_optional = false;
+  /// false: do not re-create the problem (Results::problem stays nullopt and the study is
+  /// the recorded one), for a caller that checks the record first (merge).
+  bool recreate_problem = true;
+};
+
+/// The problem of `r` (read with recreate_problem = false) re-created from its record as
+/// `o` says, into r->problem, r->problem_source, r->problem_notes and r->study (parsed
+/// from the problem, keeping the recorded space source). InputError unless
+/// o.problem_optional.
+void recreate_problem(const ResultsReadOptions& o, Results* r);
+
+/// Reads a results file: its format and version, validate_results, check_compact_rows,
+/// then results_from_json. InputError "FILE: PATH: value V: RULE" on the first problem.
+Results load_results(const std::string& file, const ResultsReadOptions& o = {});
+
+/// The record's file for a results file: "R.json" -> "R.json.run" (not "*.json", so that
+/// `springopt merge parts/*.json` never takes a record for a part).
+std::string run_record_file(const std::string& results_file);
+
+/// The run record of an `optimise` run (io/run_record.hpp), for the results text it goes
+/// with, as written beside RESULTS.json (indent 1).
+std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions& o, const std::string& results_text);
+
+/// The run record of a `merge` of `files` (indent 1).
+std::string merge_run_record_text(const std::vector<std::string>& files, double wall_s, const std::string& results_text);
+
+// ---- what `check` reads ----------------------------------------------------------------------
+
+/// What `springopt check FILE` works on. A results file (its "format" is a results format)
+/// gives its run rebuilt from the file (rebuild_from_results; `is_results`) and the /expect
+/// block of its embedded problem; a problem file gives its problem and study (InputError if
+/// it has no /search) and its own /expect block. The block is parsed only when
+/// `file_expectations` is true; an empty vector when there is none. With `out_given` (the
+/// command writes a results file) a results file is refused before it is read further.
+/// InputError (file, JSON path, value, rule) on bad input.
+struct CheckSubject {
+  bool is_results = false;
+  RebuiltRun run;  ///< for a problem file: problem and spec only (the search is not run here)
+  std::vector<Expectation> expectations;
+};
+CheckSubject load_check_subject(const std::string& file, bool file_expectations, bool out_given);
+
+/// Parses one expectation given on the command line, e.g.
+///   "selected n=10,material=4,R=0.015,r=0.0015"
+///   "in_optimal_set n=10,material=4,R=0.015,r=0.0015"
+///   "not_in_optimal_set …", "not_selected …", "runner_up …"
+///   "within_margin n=…  A_w relative 0.003" (tie kinds: error_estimate, relative V, absolute V, none)
+///   "passes_checks n=…", "figure_range A_w 0.039 0.040" (the selected design)
+/// `index` numbers it in messages ("--expect 2"). It is turned into the JSON of one "expect"
+/// item and read by parse_expectations. Throws InputError.
+Expectation parse_expectation_text(const std::string& text, const Problem& p, int index);
+
+/// The /expect block of p's document parsed against p (empty if it has none); messages name
+/// `where`. InputError as parse_expectations.
+std::vector<Expectation> problem_expectations(const Problem& p, const std::string& where);
+
+/// Whether p's document has the top-level section `key` (e.g. "search").
+bool document_has(const Problem& p, const std::string& key);
+
+// ---- Python's editable problem ---------------------------------------------------------------
+
+/// The fields Python may change, as canonical text: name, description, joint {a, b, d,
+/// external_wrench}, cable, limits, spring {free_height}, model and design. Two problems
+/// with the same text have the same editable fields.
+std::string editable_fields_text(const Problem& p);
+
+/// p's document with the editable fields that differ from `synced` (an editable_fields_text
+/// of p as last validated) written in; every value that did not change stays as its file
+/// wrote it (300, not 300.0, in messages).
+std::string edited_document_text(const Problem& p, const std::string& synced, int indent);
+
+/// p validated again: edited_document_text parsed by the problem file's parser (InputError
+/// naming p.file, the JSON path, the value and the rule), catalogues resolved against the
+/// folder of p.file, and p.file kept.
+Problem reparse_edited(const Problem& p, const std::string& synced);
+
+}  // namespace springopt
