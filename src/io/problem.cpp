@@ -171,10 +171,8 @@ ModelOptions parse_model(const JsonObject& o) {
 /// The fields of a design object, types only (the rules are checked by design_violation).
 Design read_design_fields(const JsonObject& o) {
   Design d;
-  d.n = o.number("n");
-  d.material = o.integer("material");
-  d.R = o.number("R");
-  d.r = o.number("r");
+  d.n = o.number("n"), d.material = o.integer("material");  // coils [1], the catalogue's id
+  d.R = o.number("R"), d.r = o.number("r");                  // coil and wire radii [m]
   if (o.has("H0")) d.H0 = o.number("H0");
   d.part = o.string("part", "");
   return d;
