@@ -3,6 +3,7 @@
 // the value types the problem file and the results share (Design, ModelOptions) read back
 // what their writers wrote. A loader that drops or re-orders a section, a document kept in
 // another spelling, or a writer and reader that disagree on a key fail here.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -73,6 +74,53 @@ TEST(IoLoad, AStudyErrorNamesTheFileAndPathAsParseSearchDoes) {
   p.file = kSource + "/problems/p.json";  // parse_problem names it "<memory>"; the study resolves against it
   EXPECT_THROW_MSG(parse_study(doc, p),
                    p.file + ": /search/method: value \"newton\": must be one of \"enumerate\", \"staged\", \"nlopt\", \"nsga2\"");
+}
+
+// The shipped catalogues read, written and read again: every field of every item comes back
+// (a key the writer leaves out, or spells differently from the reader, fails), and the
+// second writing is the same document.
+TEST(IoRoundTrip, TheShippedMaterialsCatalogue) {
+  const std::vector<Material> mats = load_materials(kSource + "/catalogs/materials.json");
+  ASSERT_GE(mats.size(), 5u);
+  const json written = to_json(mats);
+  const std::vector<Material> back = parse_materials(written, "written", "/materials");
+  ASSERT_EQ(back.size(), mats.size());
+  for (std::size_t i = 0; i < mats.size(); ++i) {
+    const Material &a = mats[i], &b = back[i];
+    EXPECT_EQ(b.id, a.id);
+    EXPECT_EQ(b.name, a.name);
+    EXPECT_EQ(b.aliases, a.aliases);
+    EXPECT_EQ(b.standard, a.standard);
+    EXPECT_EQ(b.E, a.E);
+    EXPECT_EQ(b.G, a.G);
+    EXPECT_EQ(b.density, a.density);
+    EXPECT_EQ(b.source, a.source);
+  }
+  EXPECT_EQ(to_json(back), written);
+  // The catalogue has items with and without the optional fields: both forms are exercised.
+  EXPECT_TRUE(std::any_of(mats.begin(), mats.end(), [](const Material& m) { return !m.aliases.empty(); }));
+  EXPECT_TRUE(std::any_of(mats.begin(), mats.end(), [](const Material& m) { return m.density.has_value(); }));
+}
+
+TEST(IoRoundTrip, SeriesWithAndWithoutFreeHeights) {
+  const Series paper = load_series(kSource + "/catalogs/zhang2020-series.json");
+  Series with_h0 = paper;
+  with_h0.H0 = {0.1, 0.105};
+  with_h0.description.clear();
+  for (const Series& s : {paper, with_h0}) {
+    const json written = to_json(s);
+    const Series back = parse_series(written, "written", "");
+    EXPECT_EQ(back.description, s.description);
+    EXPECT_EQ(back.source, s.source);
+    EXPECT_EQ(back.n, s.n);
+    EXPECT_EQ(back.material, s.material);
+    EXPECT_EQ(back.R, s.R);
+    EXPECT_EQ(back.r, s.r);
+    EXPECT_EQ(back.H0, s.H0);
+    EXPECT_EQ(to_json(back), written);
+  }
+  // The paper's search space: 7 n x 6 materials x 7 R x 6 r = 1764 designs (its Section 5).
+  EXPECT_EQ(paper.n.size() * paper.material.size() * paper.R.size() * paper.r.size(), 1764u);
 }
 
 TEST(IoRoundTrip, DesignWithEveryOptionalField) {

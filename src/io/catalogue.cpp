@@ -120,7 +120,30 @@ Series load_series(const std::string& file) {
   return parse_series(doc, file, "");
 }
 
+nlohmann::json to_json(const Series& s) {
+  nlohmann::json j = {{"format", "springopt-series/1"}, {"n", s.n}, {"material", s.material}, {"R", s.R}, {"r", s.r}};
+  if (!s.description.empty()) j["description"] = s.description;
+  if (!s.source.empty()) j["source"] = s.source;
+  if (!s.H0.empty()) j["H0"] = s.H0;
+  return j;
+}
+
 // ---- Materials ----------------------------------------------------------------------------
+
+nlohmann::json to_json(const Material& m) {
+  nlohmann::json j = {{"id", m.id}, {"name", m.name}, {"E", m.E}, {"G", m.G}};
+  if (!m.aliases.empty()) j["aliases"] = m.aliases;
+  if (!m.standard.empty()) j["standard"] = m.standard;
+  if (m.density) j["density"] = *m.density;
+  if (!m.source.empty()) j["source"] = m.source;
+  return j;
+}
+
+nlohmann::json to_json(const std::vector<Material>& mats) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Material& m : mats) a.push_back(to_json(m));
+  return a;
+}
 
 std::vector<Material> parse_materials(const nlohmann::json& array, const std::string& where,
                                       const std::string& path) {

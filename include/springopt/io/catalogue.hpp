@@ -33,8 +33,19 @@ Series parse_series(const nlohmann::json& j, const std::string& where, const std
 /// Loads a series file; `format` is required there. Throws InputError naming the file.
 Series load_series(const std::string& file);
 
+/// A series file's document (with "format": "springopt-series/1"): parse_series reads it
+/// back to the same Series; description, source and H0 are written only when set.
+nlohmann::json to_json(const Series& s);
+
 /// Loads a materials catalogue file {"format": "springopt-materials/1", "materials": [...]}.
 std::vector<Material> load_materials(const std::string& file);
+
+/// A material as a catalogue's item: id, name, E, G, and aliases, standard, density and
+/// source when set (parse_materials reads it back to the same Material). The catalogue's
+/// tensile-strength tables and notes are not part of Material: see io/manufacturing.hpp.
+nlohmann::json to_json(const Material& m);
+/// The materials array of a catalogue (each item as to_json(Material)).
+nlohmann::json to_json(const std::vector<Material>& mats);
 
 /// The reading options of a problem file's stock space (/search/space): "columns" (an
 /// object, vendor header → column name, or the path of a `springopt-column-map/1` file
