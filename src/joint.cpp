@@ -133,6 +133,15 @@ Mat32 joint_stiffness(const Joint& j, const Kinematics& k, const Vec2& T) {
   return joint_stiffness(j, k, T, scratch);
 }
 
+void add_joint_stiffness(const Joint& j, Pose p, PoseMechanics* pm, PoseScratch& scratch) {
+  pm->K = pm->Kp * displacement_map(p, j.geometry.d, scratch);
+  pm->spring = homogenised_index(pm->K);
+  if (pm->kin.singular) return;
+  pm->KJ = joint_stiffness(j, pm->kin, pm->T, scratch);
+  pm->joint = homogenised_index(pm->KJ);
+  pm->has_joint_stiffness = true;
+}
+
 PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions& opt, Pose p,
                             bool with_joint_stiffness, PoseScratch& scratch) {
   PoseMechanics out;
@@ -140,17 +149,9 @@ PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions
   const Vec2 end(out.kin.x, p.y);
   out.Kp = compliance(s, p, end, opt, scratch).inverse();
   out.f = SpringForce::of(out.Kp * spring_displacement(p, s.H0, j.geometry.d, opt.dx_form, scratch).vec());
-  if (with_joint_stiffness) {
-    out.K = out.Kp * displacement_map(p, j.geometry.d, scratch);
-    out.spring = homogenised_index(out.K);
-  }
-  if (out.kin.singular) return out;
-  out.T = cable_tensions(out.kin, generalised_load(p, j.geometry.d, out.f, j.external_wrench, scratch));
-  if (with_joint_stiffness) {
-    out.KJ = joint_stiffness(j, out.kin, out.T, scratch);
-    out.joint = homogenised_index(out.KJ);
-    out.has_joint_stiffness = true;
-  }
+  if (!out.kin.singular)
+    out.T = cable_tensions(out.kin, generalised_load(p, j.geometry.d, out.f, j.external_wrench, scratch));
+  if (with_joint_stiffness) add_joint_stiffness(j, p, &out, scratch);
   return out;
 }
 

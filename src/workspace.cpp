@@ -111,6 +111,7 @@ class SectionScanner {
     std::vector<Margins> g;
     ys.reserve(ny_ + 8);
     g.reserve(ny_ + 8);
+    nodes_.clear();  // the nodes' mechanics: a feasible node's sample needs only its stiffness
     double det_prev = 0.0;
     for (int i = 0; i <= ny_; ++i) {
       const double y = i == ny_ ? lim_.y_max : lim_.y_min + i * h;
@@ -128,10 +129,13 @@ class SectionScanner {
         for (double yy : {yp - delta, yp + delta})
           if (yy > ys.back() && yy < y) {
             ys.push_back(yy);
-            g.push_back(eval(yy));
+            nodes_.push_back(evaluate_pose(j_, s_, so_, Pose{yy, theta}, false, scratch_));
+            ++acc_->poses_evaluated;
+            g.push_back(margins(lim_, nodes_.back()));
           }
       }
       ys.push_back(y);
+      nodes_.push_back(pm);
       g.push_back(margins(lim_, pm));
       det_prev = det;
     }
@@ -143,7 +147,10 @@ class SectionScanner {
       record(iv.hi);
     }
     for (size_t i = 0; i < ys.size(); ++i)  // all_of, not min_element: NaN compares false
-      if (std::all_of(g[i].begin(), g[i].end(), [](double v) { return v >= 0.0; })) record(ys[i]);
+      if (std::all_of(g[i].begin(), g[i].end(), [](double v) { return v >= 0.0; })) {
+        add_joint_stiffness(j_, Pose{ys[i], theta}, &nodes_[i], scratch_);
+        record(Pose{ys[i], theta}, nodes_[i]);
+      }
     return feasible;
   }
 
@@ -304,6 +311,10 @@ class SectionScanner {
     const Pose p{y, theta_};
     const PoseMechanics pm = evaluate_pose(j_, s_, so_, p, true, scratch_);
     ++acc_->poses_evaluated;
+    record(p, pm);
+  }
+  // The same for a pose already evaluated with its stiffness (a grid node: not counted again).
+  void record(const Pose& p, const PoseMechanics& pm) {
     // An interval end is feasible by construction up to the root tolerance; a pose whose
     // figures are not all finite is not a sample of the workspace at all.
     if (pm.kin.singular || !finite_figures(pm)) return;
@@ -326,6 +337,7 @@ class SectionScanner {
   WorkspaceResult* acc_;
   const FeasibleObserver* observer_;
   double theta_ = 0.0, tol_ = 0.0;
+  std::vector<PoseMechanics> nodes_;  // the section's nodes (parallel to its ys), reused
   PoseScratch scratch_;  // the trigonometry and coil sums of the section's θ (spring.hpp)
 };
 

@@ -114,4 +114,10 @@ PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions
 PoseMechanics evaluate_pose(const Joint& j, const Spring& s, const SpringOptions& opt, Pose p,
                             bool with_joint_stiffness = true);
 
+/// Completes a pose evaluated without stiffness: K, f, and (unless singular) K_J and f_J,
+/// exactly as evaluate_pose(..., true, ...) computes them (which calls this), so that a
+/// pose first evaluated for feasibility costs only its stiffness when it turns out to be
+/// feasible. Precondition: `pm` is evaluate_pose(j, s, opt, p, false, ...) of this pose.
+void add_joint_stiffness(const Joint& j, Pose p, PoseMechanics* pm, PoseScratch& scratch);
+
 }  // namespace springopt
