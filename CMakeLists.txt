@@ -101,6 +101,7 @@ add_library(springopt_lib
   src/io/problem.cpp
   src/io/catalogue.cpp
   src/io/vendor.cpp
+  src/io/datasheet.cpp
   src/io/expect.cpp
   src/io/search_parse.cpp
 )

@@ -3,9 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "springopt/io/json_util.hpp"
+#include "springopt/enum_names.hpp"
 #include "springopt/manufacturing.hpp"
-#include "springopt/io/values.hpp"
 
 namespace springopt {
 namespace {
@@ -69,85 +68,44 @@ Datasheet datasheet(const Problem& p, const Evaluation& e) {
   return ds;
 }
 
-nlohmann::json to_json(const Datasheet& s) {
-  nlohmann::json j;
-  if (!s.part.empty()) j["part"] = s.part;
-  j["d_mm"] = number_or_null(s.d_mm);
-  j["D_mm"] = number_or_null(s.D_mm);
-  j["OD_mm"] = number_or_null(s.OD_mm);
-  j["ID_mm"] = number_or_null(s.ID_mm);
-  j["spring_index"] = number_or_null(s.spring_index);
-  j["n_active"] = whole_or_number(s.n_active);
-  j["n_total"] = whole_or_number(s.n_total);
-  j["ends"] = s.ends;
-  j["L0_mm"] = number_or_null(s.L0_mm);
-  j["Lc_mm"] = number_or_null(s.Lc_mm);
-  j["Ln_mm"] = number_or_null(s.Ln_mm);
-  j["rate_N_per_mm"] = number_or_null(s.rate_N_per_mm);
-  j["Fc_N"] = number_or_null(s.Fc_N);
-  j["extreme_poses"] = {
-      {"longest", {{"length_mm", number_or_null(s.L1_mm)}, {"force_N", number_or_null(s.F1_N)}, {"y_mm", number_or_null(s.L1_y_mm)}, {"theta", number_or_null(s.L1_theta)}}},
-      {"shortest", {{"length_mm", number_or_null(s.L2_mm)}, {"force_N", number_or_null(s.F2_N)}, {"y_mm", number_or_null(s.L2_y_mm)}, {"theta", number_or_null(s.L2_theta)}}},
-      {"largest_model_force",
-       {{"force_N", number_or_null(s.F_max_model_N)}, {"y_mm", number_or_null(s.F_max_y_mm)}, {"theta", number_or_null(s.F_max_theta)}}}};
-  nlohmann::json line = nlohmann::json::array();
+std::vector<ForcePoint> force_deflection(const Datasheet& s) {
+  std::vector<ForcePoint> line;
   const double k = s.rate_N_per_mm;
-  auto point = [&](const char* name, double L) {
-    if (std::isfinite(L)) line.push_back({{"point", name}, {"length_mm", L}, {"force_N", number_or_null(k * (s.L0_mm - L))}});
-  };
-  point("L0", s.L0_mm);
-  point("L1", s.L1_mm);
-  point("L2", s.L2_mm);
-  point("Ln", s.Ln_mm);
-  point("Lc", s.Lc_mm);
-  j["force_deflection"] = line;
-  j["mass_g"] = number_or_null(s.mass_g);
-  j["stress_utilisation"] = number_or_null(s.stress_utilisation);
-  j["stress_utilisation_model"] = number_or_null(s.stress_utilisation_model);
-  j["solid_stress_utilisation"] = number_or_null(s.solid_stress_utilisation);
-  j["tolerance"] = {{"standard", "EN 15800"}, {"grade", s.tolerance_grade}, {"note", s.tolerance_note}};
-  return j;
+  const std::pair<const char*, double> points[] = {{"L0", s.L0_mm}, {"L1", s.L1_mm}, {"L2", s.L2_mm}, {"Ln", s.Ln_mm}, {"Lc", s.Lc_mm}};
+  for (const auto& [name, L] : points)
+    if (std::isfinite(L)) line.push_back({name, L, k * (s.L0_mm - L)});
+  return line;
 }
 
-std::vector<std::pair<std::string, std::string>> datasheet_rows(const nlohmann::json& j) {
-  auto f = [&](const nlohmann::json& v, int prec = 4) {
-    if (!v.is_number()) return std::string("—");
-    std::ostringstream s;
-    s.precision(prec);
-    s << v.get<double>();
-    return s.str();
+std::vector<std::pair<std::string, std::string>> datasheet_rows(const Datasheet& s) {
+  auto f = [](double v, int prec = 4) {
+    if (!std::isfinite(v)) return std::string("—");
+    std::ostringstream o;
+    o.precision(prec);
+    o << v;
+    return o.str();
   };
-  auto at = [&](const char* k) { return j.contains(k) ? j.at(k) : nlohmann::json(); };
   std::vector<std::pair<std::string, std::string>> rows;
-  if (j.contains("part")) rows.push_back({"part", j.at("part").get<std::string>()});
-  rows.push_back({"OD / D / ID", f(at("OD_mm")) + " / " + f(at("D_mm")) + " / " + f(at("ID_mm")) + " mm"});
-  rows.push_back({"wire d", f(at("d_mm")) + " mm (index w = " + f(at("spring_index")) + ")"});
-  rows.push_back({"coils: active / total", f(at("n_active")) + " / " + f(at("n_total")) + " (" + j.value("ends", std::string("?")) + " ends)"});
-  rows.push_back({"free length L0 / solid length L_c / L_n", f(at("L0_mm")) + " / " + f(at("Lc_mm")) + " / " + f(at("Ln_mm")) + " mm"});
-  rows.push_back({"rate", f(at("rate_N_per_mm")) + " N/mm"});
-  const nlohmann::json& ep = j.value("extreme_poses", nlohmann::json::object());
-  for (const char* which : {"longest", "shortest"}) {
-    const nlohmann::json& e = ep.value(which, nlohmann::json::object());
-    rows.push_back({std::string(which == std::string("longest") ? "L1" : "L2") + " (" + which + " in the workspace)",
-                    f(e.value("length_mm", nlohmann::json())) + " mm at " + f(e.value("force_N", nlohmann::json())) +
-                        " N (y = " + f(e.value("y_mm", nlohmann::json())) + " mm, theta = " + f(e.value("theta", nlohmann::json()), 3) + " rad)"});
-  }
-  const nlohmann::json& mf = ep.value("largest_model_force", nlohmann::json::object());
+  if (!s.part.empty()) rows.push_back({"part", s.part});
+  rows.push_back({"OD / D / ID", f(s.OD_mm) + " / " + f(s.D_mm) + " / " + f(s.ID_mm) + " mm"});
+  rows.push_back({"wire d", f(s.d_mm) + " mm (index w = " + f(s.spring_index) + ")"});
+  rows.push_back({"coils: active / total", f(s.n_active) + " / " + f(s.n_total) + " (" + s.ends + " ends)"});
+  rows.push_back({"free length L0 / solid length L_c / L_n", f(s.L0_mm) + " / " + f(s.Lc_mm) + " / " + f(s.Ln_mm) + " mm"});
+  rows.push_back({"rate", f(s.rate_N_per_mm) + " N/mm"});
+  rows.push_back({"L1 (longest in the workspace)", f(s.L1_mm) + " mm at " + f(s.F1_N) + " N (y = " + f(s.L1_y_mm) +
+                                                      " mm, theta = " + f(s.L1_theta, 3) + " rad)"});
+  rows.push_back({"L2 (shortest in the workspace)", f(s.L2_mm) + " mm at " + f(s.F2_N) + " N (y = " + f(s.L2_y_mm) +
+                                                       " mm, theta = " + f(s.L2_theta, 3) + " rad)"});
   rows.push_back({"largest compression of the bent spring (model)",
-                  f(mf.value("force_N", nlohmann::json())) + " N (y = " + f(mf.value("y_mm", nlohmann::json())) + " mm, theta = " +
-                      f(mf.value("theta", nlohmann::json()), 3) + " rad)"});
+                  f(s.F_max_model_N) + " N (y = " + f(s.F_max_y_mm) + " mm, theta = " + f(s.F_max_theta, 3) + " rad)"});
   std::string line;
-  for (const nlohmann::json& p : j.value("force_deflection", nlohmann::json::array()))
-    line += (line.empty() ? "" : ", ") + p.value("point", std::string("?")) + " " + f(p.value("length_mm", nlohmann::json())) + " mm: " +
-            f(p.value("force_N", nlohmann::json())) + " N";
+  for (const ForcePoint& p : force_deflection(s))
+    line += (line.empty() ? "" : ", ") + std::string(p.point) + " " + f(p.length_mm) + " mm: " + f(p.force_N) + " N";
   rows.push_back({"force–deflection line F = rate (L0 − L)", line});
-  rows.push_back({"mass", f(at("mass_g")) + " g"});
+  rows.push_back({"mass", f(s.mass_g) + " g"});
   rows.push_back({"shear-stress utilisation (EN / model / at solid)",
-                  f(at("stress_utilisation"), 3) + " / " + f(at("stress_utilisation_model"), 3) + " / " +
-                      f(at("solid_stress_utilisation"), 3)});
-  const nlohmann::json& t = j.value("tolerance", nlohmann::json::object());
-  rows.push_back({"tolerance", t.value("standard", std::string("EN 15800")) + " grade " + f(t.value("grade", nlohmann::json()), 1) +
-                                   ": " + t.value("note", std::string(""))});
+                  f(s.stress_utilisation, 3) + " / " + f(s.stress_utilisation_model, 3) + " / " + f(s.solid_stress_utilisation, 3)});
+  rows.push_back({"tolerance", "EN 15800 grade " + std::to_string(s.tolerance_grade) + ": " + s.tolerance_note});
   return rows;
 }
 

@@ -52,5 +52,5 @@ TEST(Datasheet, PaperDesignAgainstHandCalculations) {
   EXPECT_EQ(j.at("force_deflection")[0].at("force_N").get<double>(), 0.0);
   EXPECT_EQ(j.at("force_deflection")[4].at("point"), "Lc");
   EXPECT_NEAR(j.at("force_deflection")[4].at("force_N").get<double>(), 1.5075 * 69.0, 1e-9);
-  EXPECT_FALSE(datasheet_rows(j).empty());
+  EXPECT_FALSE(datasheet_rows(s).empty());
 }

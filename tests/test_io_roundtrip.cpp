@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "springopt/datasheet.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/io/values.hpp"
 #include "springopt/io/load.hpp"
@@ -179,6 +180,49 @@ TEST(IoRoundTrip, EvaluationAndWorkspaceLoads) {
   EXPECT_EQ(back.checks.size(), e.checks.size());
   EXPECT_EQ(to_json(back.loads), to_json(e.loads));
   EXPECT_EQ(to_json(back), j);
+}
+
+// The data sheet of the paper's design in the shipped problem, written and read back,
+// writes the same JSON again; NaN travels as null, a part id and a fractional coil count
+// survive, and a value of the wrong type is refused with its path.
+TEST(IoRoundTrip, DatasheetOfThePaperDesign) {
+  const Problem p = load_problem(kSource + "/problems/zhang2020.json");
+  ASSERT_TRUE(p.design.has_value());
+  const Datasheet s = datasheet(p, evaluate_design(p, *p.design));
+  ASSERT_TRUE(std::isfinite(s.L1_mm));  // the workspace is not empty: the extreme poses are written
+  const json j = to_json(s);
+  const Datasheet back = datasheet_from_json(j, "rt", "/datasheet");
+  EXPECT_EQ(to_json(back), j);
+  EXPECT_EQ(back.L1_mm, s.L1_mm);
+  EXPECT_EQ(back.F_max_theta, s.F_max_theta);
+  EXPECT_EQ(back.n_total, s.n_total);
+  EXPECT_EQ(back.ends, s.ends);
+  EXPECT_EQ(back.tolerance_grade, s.tolerance_grade);
+  EXPECT_EQ(back.tolerance_note, s.tolerance_note);
+
+  Datasheet u = s;
+  u.part = "EX-C1-150-300-10";
+  u.n_active = 10.5;
+  u.stress_utilisation = kNaN;
+  u.L1_mm = kNaN;
+  const json ju = to_json(u);
+  EXPECT_TRUE(ju.at("stress_utilisation").is_null());
+  EXPECT_EQ(ju.at("force_deflection").size(), 4u);  // L1 undefined: no point
+  const Datasheet ub = datasheet_from_json(ju, "rt", "/datasheet");
+  EXPECT_TRUE(std::isnan(ub.stress_utilisation));
+  EXPECT_TRUE(std::isnan(ub.L1_mm));
+  EXPECT_EQ(ub.part, u.part);
+  EXPECT_EQ(ub.n_active, 10.5);
+  EXPECT_EQ(to_json(ub), ju);
+
+  json bad = j;
+  bad["rate_N_per_mm"] = "fast";
+  try {
+    datasheet_from_json(bad, "rt", "/datasheet");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "rt: /datasheet/rate_N_per_mm: value \"fast\": must be a number or null");
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,8 @@
 #include <gtest/gtest.h>
 
 #include "springopt/io/json_util.hpp"
+#include "springopt/io/load.hpp"
+#include "springopt/io/run_times.hpp"
 #include "springopt/report.hpp"
 
 namespace springopt {
@@ -246,6 +249,9 @@ TEST_F(Report, AMissingCatalogueIsReportedAndProblemRepairsIt) {
   const std::string html = read(root_ / "moved" / "index.html");
   EXPECT_NE(html.find("Cannot re-create the problem recorded in the results"), std::string::npos);
   EXPECT_NE(html.find("--problem PROBLEM.json"), std::string::npos);
+  // The data sheets are computed in the problem: without it they are left out, and said so.
+  EXPECT_EQ(html.find("Spring data sheet of the selected design"), std::string::npos);
+  EXPECT_NE(html.find("Data sheets (of the selected design"), std::string::npos);
   expect_figures(root_ / "moved", expected_figures(results, false));
   EXPECT_FALSE(fs::exists(root_ / "moved" / "selected-workspace.png"));
 
@@ -254,6 +260,36 @@ TEST_F(Report, AMissingCatalogueIsReportedAndProblemRepairsIt) {
   expect_figures(root_ / "repaired", expected_figures(results, true));
   // The --problem document differs from the recorded one (its catalogue path): said so.
   EXPECT_NE(read(root_ / "repaired" / "index.html").find("differs from the one recorded"), std::string::npos);
+  EXPECT_NE(read(root_ / "repaired" / "index.html").find("Spring data sheet of the selected design"), std::string::npos);
+}
+
+// The report's timings come from the run record beside the results file when it matches
+// the file, from a springopt-results/1 file's own /timing and /search/threads otherwise.
+// Bugs caught: a stale record trusted, the record's figures not read, the old format's
+// figures ignored.
+TEST_F(Report, RunTimesComeFromTheMatchingRunRecordOrAnOldFileItself) {
+  const json run = read_json_file(results_.string() + ".run");
+  const RunTimes t = run_times(load_results(results_.string()));
+  EXPECT_EQ(t.threads, run.at("threads").get<int>());
+  EXPECT_EQ(t.wall_s, run.at("timing").at("wall_s").get<double>());
+  EXPECT_EQ(t.evaluation_s_median, run.at("timing").at("evaluation_s_median").get<double>());
+
+  json results = read_json_file(results_.string());
+  write(root_ / "stale.json", results.dump(1));  // other bytes: the record beside it is not its record
+  fs::copy_file(results_.string() + ".run", root_ / "stale.json.run", fs::copy_options::overwrite_existing);
+  const RunTimes stale = run_times(load_results((root_ / "stale.json").string()));
+  EXPECT_EQ(stale.threads, 0);
+  EXPECT_TRUE(std::isnan(stale.wall_s));
+
+  results["format"] = kResultsFormatV1;
+  results["timing"] = {{"wall_s", 12.5}, {"evaluation_s_total", 20.0}, {"evaluation_s_median", 0.25}};
+  results["search"]["threads"] = 3;
+  write(root_ / "old.json", results.dump(1));
+  const RunTimes old = run_times(load_results((root_ / "old.json").string()));
+  EXPECT_EQ(old.threads, 3);
+  EXPECT_EQ(old.wall_s, 12.5);
+  EXPECT_EQ(old.evaluation_s_total, 20.0);
+  EXPECT_EQ(old.evaluation_s_median, 0.25);
 }
 
 TEST_F(Report, ChecksOfTheDesignsGetAChartAndATableAndTheirAbsenceIsSaid) {

@@ -1,32 +1,64 @@
-// The report's front table and data sheet (src/report/front_table.cpp) on a hand-made
-// results object: which rows, in which order, with which marks and values.
+// The report's front table and data sheet (src/report/front_table.cpp) on hand-made typed
+// values (Results, a FrontSummary, data sheets): which rows, in which order, with which
+// marks and values.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "../src/report/front_table.hpp"
 #include "../src/markup.hpp"
 
 namespace {
 
-using nlohmann::json;
+using namespace springopt;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-json design(std::size_t id, double a_w, double util, double od) {
-  return {{"id", id},
-          {"design", {{"n", 5}, {"material", 4}, {"R", 0.02}, {"r", 0.001}}},
-          {"figures", {{"A_w", a_w}, {"stress_utilisation", util}}},
-          {"datasheet", {{"OD_mm", od}, {"ID_mm", od - 2.0}, {"d_mm", 1.0}, {"n_total", 7}}}};
+Evaluation design(double a_w, double mass) {
+  Evaluation e;
+  e.design.n = 5;
+  e.design.material = 4;
+  e.design.R = 0.02;
+  e.design.r = 0.001;
+  e.workspace.A_w = a_w;
+  e.mass = mass;
+  return e;
 }
 
-json results() {
-  // #1 dominated (not on the front); #0, #2, #3 on it; #3 selected and the knee.
-  return {{"designs", {design(0, 0.010, 0.2, 41.0), design(1, 0.011, 0.9, 42.0), design(2, 0.030, 0.6, 43.0),
-                       design(3, 0.020, 0.3, 44.0)}},
-          {"objectives", {{{"figure", "A_w"}, {"sense", "max"}}, {{"figure", "stress_utilisation"}, {"sense", "min"}}}},
-          {"front", {{"members", {0, 2, 3}}, {"knee", 3}, {"compromise", 3}, {"of", "the 4 admissible designs"}}},
-          {"selected", {{"id", 3}}},
-          {"runner_up", {{"id", 2}}}};
+Datasheet sheet(double od) {
+  Datasheet s;
+  s.OD_mm = od;
+  s.ID_mm = od - 2.0;
+  s.d_mm = 1.0;
+  s.n_total = 7;
+  s.ends = "closed_ground";
+  return s;
 }
+
+// #1 dominated (not on the front); #0, #2, #3 on it; #3 selected, #2 the runner-up.
+Results results() {
+  Results r;
+  r.study.objectives = {{"A_w", true, std::nullopt}, {"mass", false, std::nullopt}};
+  r.outcome.evaluations = {design(0.010, 0.2), design(0.011, 0.9), design(0.030, 0.6), design(0.020, 0.3)};
+  r.outcome.admissible = {true, true, true, true};
+  r.outcome.selected = 3;
+  r.outcome.runner_up = 2;
+  return r;
+}
+
+// Its front, as front_summary would give it (the knee and compromise named by hand).
+FrontSummary front() {
+  FrontSummary f;
+  f.of = "the 4 admissible designs";
+  f.members = {0, 2, 3};
+  f.knee = 3;
+  f.compromise = 3;
+  return f;
+}
+
+std::vector<std::optional<Datasheet>> sheets() { return {sheet(41.0), sheet(42.0), sheet(43.0), sheet(44.0)}; }
 
 std::size_t pos(const std::string& s, const std::string& what) {
   const std::size_t p = s.find(what);
@@ -37,7 +69,7 @@ std::size_t pos(const std::string& s, const std::string& what) {
 }  // namespace
 
 TEST(ReportTables, FrontTableListsTheMembersBestFirstWithTheirMarksAndDataSheetColumns) {
-  const std::string t = springopt::report_html::front_table(results());
+  const std::string t = report_html::front_table(results(), front(), sheets());
   // Order by the first objective, A_w (max): #2 (0.03), #3 (0.02), #0 (0.01); #1 is not a member.
   const std::size_t p2 = pos(t, "<td>2</td><td>runner-up</td>"), p3 = pos(t, "<td>3</td><td>selected, knee, compromise</td>"),
                     p0 = pos(t, "<td>0</td><td></td>");
@@ -45,19 +77,34 @@ TEST(ReportTables, FrontTableListsTheMembersBestFirstWithTheirMarksAndDataSheetC
   EXPECT_LT(p3, p0);
   EXPECT_EQ(t.find("<tr><td>1</td>"), std::string::npos);
   EXPECT_NE(t.find("<td>44</td><td>42</td><td>1</td><td>7</td>"), std::string::npos);  // #3: OD, ID, d, n_t
-  EXPECT_NE(t.find("stress_utilisation (min)"), std::string::npos);
+  EXPECT_NE(t.find("<td>0.02</td><td>0.3</td></tr>"), std::string::npos);                // #3: A_w, mass
+  EXPECT_NE(t.find("mass (min)"), std::string::npos);
   EXPECT_NE(t.find("The 3 designs of the Pareto front (the 4 admissible designs)"), std::string::npos);
   // A row limit says that rows were left out.
-  EXPECT_NE(springopt::report_html::front_table(results(), 2).find("the first 2 are shown"), std::string::npos);
+  EXPECT_NE(report_html::front_table(results(), front(), sheets(), 2).find("the first 2 are shown"), std::string::npos);
+  // A member without a data sheet (no problem to compute it in) shows dashes in its columns.
+  std::vector<std::optional<Datasheet>> some = sheets();
+  some[3].reset();
+  EXPECT_NE(report_html::front_table(results(), front(), some).find("<td>3</td><td>selected, knee, compromise</td><td>5</td><td>4</td><td>—</td>"),
+            std::string::npos);
 }
 
 TEST(ReportTables, NoFrontNoTableAndMissingDataSheetValuesShowAsADash) {
-  json r = results();
-  r["front"]["members"] = json::array();
-  EXPECT_EQ(springopt::report_html::front_table(r), "");
-  const std::string sheet = springopt::report_html::datasheet_table(design(0, 0.01, 0.2, 41.0));
-  EXPECT_NE(sheet.find("41 / 39 / — mm"), std::string::npos);  // D_mm absent
-  EXPECT_EQ(springopt::report_html::datasheet_table(json::object()), "");
+  FrontSummary none = front();
+  none.members.clear();
+  EXPECT_EQ(report_html::front_table(results(), none, sheets()), "");
+  FrontSummary outside = front();
+  outside.members = {7};  // not an evaluation of the results
+  EXPECT_EQ(report_html::front_table(results(), outside, sheets()), "");
+  Datasheet s = sheet(41.0);
+  s.L0_mm = 105.0;
+  s.rate_N_per_mm = 2.0;
+  const std::string t = report_html::datasheet_table(s);
+  EXPECT_NE(t.find("41 / 39 / — mm"), std::string::npos);  // D_mm undefined
+  EXPECT_NE(t.find("<td>ends</td><td>closed_ground</td>"), std::string::npos);
+  // The force–deflection line has the points whose length is defined: L0 only here.
+  EXPECT_NE(t.find("<tr><td>L0</td><td>105</td><td>0</td></tr>"), std::string::npos);
+  EXPECT_EQ(t.find("<td>Lc</td>"), std::string::npos);
 }
 
 // The one escape of the report's HTML and the JUnit XML (src/markup.cpp), against the

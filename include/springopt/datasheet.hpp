@@ -2,14 +2,14 @@
 // MPa): diameters, wire, coils, free and solid length, the rate and the force–deflection
 // line, the force and length at the workspace's extreme poses, the mass, the shear-stress
 // utilisation and the EN 15800 tolerance grade the figures assume. docs/RESULTS-FORMAT.md,
-// "datasheet". Pure function of the problem and the evaluation.
+// "datasheet"; its JSON form is in io/datasheet.hpp). Pure function of the problem and the
+// evaluation.
 #pragma once
 
 #include <limits>
+#include <utility>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "springopt/evaluate.hpp"
 
@@ -49,14 +49,17 @@ struct Datasheet {
 /// the straight spring; utilisations from e.checks, NaN where a check is not evaluable).
 Datasheet datasheet(const Problem& p, const Evaluation& e);
 
-/// {"part"?, "d_mm", "D_mm", "OD_mm", "ID_mm", "spring_index", "n_active", "n_total", "ends",
-///  "L0_mm", "Lc_mm", "Ln_mm", "rate_N_per_mm", "Fc_N", "extreme_poses": {...},
-///  "force_deflection": [{"point", "length_mm", "force_N"}], "mass_g", "stress_utilisation",
-///  "stress_utilisation_model", "solid_stress_utilisation", "tolerance": {"standard", "grade", "note"}};
-/// undefined numbers are null.
-nlohmann::json to_json(const Datasheet& s);
+/// One point of the straight spring's force–deflection line F = rate (L0 − L).
+struct ForcePoint {
+  const char* point;  ///< "L0", "L1", "L2", "Ln" or "Lc"
+  double length_mm;   ///< finite
+  double force_N;     ///< rate (L0 − L); NaN when the rate is
+};
+/// The line through L0, L1, L2, Ln and Lc in that order, each where its length is finite.
+std::vector<ForcePoint> force_deflection(const Datasheet& s);
 
-/// Plain-text lines of the data sheet (for a terminal or a report cell), from its JSON.
-std::vector<std::pair<std::string, std::string>> datasheet_rows(const nlohmann::json& sheet);
+/// Plain-text lines of the data sheet (for a terminal or a report cell): label, value;
+/// an undefined number shows as "—".
+std::vector<std::pair<std::string, std::string>> datasheet_rows(const Datasheet& s);
 
 }  // namespace springopt

@@ -13,9 +13,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "springopt/design_maps.hpp"
+#include "springopt/io/run_times.hpp"
 #include "springopt/results.hpp"
 #include "springopt/search.hpp"
 
@@ -25,6 +24,9 @@ namespace springopt {
 struct ReportOptions {
   std::string gnuplot = "gnuplot";  ///< the program run for every figure
   std::string results_file;       ///< shown in the HTML ("" if unknown)
+  /// The run's threads and timings (run metadata, not part of the Results: run_times()
+  /// reads them from the run record beside the results file), shown in the Timings table.
+  RunTimes run;
 };
 
 /// The design parameters (n, material, R, r, H0; in that order) that take more than one
@@ -79,19 +81,21 @@ struct ReportOutcome {
 /// Full path of `program` if it is an executable on PATH (or a path to one), else "".
 std::string find_program(const std::string& program);
 
-/// Writes the report of `results` (as load_results returns it) into the existing folder
-/// `dir`, running gnuplot for each figure and checking that it wrote both files. The
-/// design figures are drawn from `designs` (computed by the caller with design_maps: the
-/// report runs no model); its problem_notes open the page's notes.
+/// Writes the report of `results` (computed, or read back by load_results) into the
+/// existing folder `dir`, running gnuplot for each figure and checking that it wrote both
+/// files. Everything comes from the typed Results: the design figures from `designs`
+/// (computed by the caller with design_maps: the report runs no model; its problem_notes
+/// open the page's notes), the data sheets from datasheet() in results.problem (none
+/// without a problem), the front's knee and compromise from front_summary().
 /// Throws std::runtime_error when gnuplot fails (with its messages).
-ReportOutcome write_report(const Results& typed, const nlohmann::json& results, const DesignFigureData& designs,
-                           const ReportOptions& o, const std::string& dir);
+ReportOutcome write_report(const Results& results, const DesignFigureData& designs, const ReportOptions& o,
+                           const std::string& dir);
 
 /// write_report() into DIR.tmp-PID, then renamed to `dir`: an existing `dir` is replaced
 /// only on success, and only if it is empty or an earlier report (it holds the marker
 /// file .springopt-report); otherwise InputError before any work. On failure the
 /// temporary folder is removed and `dir` is left as it was.
-ReportOutcome write_report_folder(const Results& typed, const nlohmann::json& results, const DesignFigureData& designs,
-                                  const ReportOptions& o, const std::string& dir);
+ReportOutcome write_report_folder(const Results& results, const DesignFigureData& designs, const ReportOptions& o,
+                                  const std::string& dir);
 
 }  // namespace springopt

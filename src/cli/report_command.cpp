@@ -14,14 +14,11 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "springopt/design_maps.hpp"
-#include "springopt/io/json_util.hpp"
+#include "springopt/input_error.hpp"
+#include "springopt/io/load.hpp"
+#include "springopt/io/run_times.hpp"
 #include "springopt/output_file.hpp"
-#include "springopt/paths.hpp"
-#include "springopt/io/problem.hpp"
 #include "springopt/report.hpp"
-#include "springopt/io/results.hpp"
-#include "springopt/io/run_record.hpp"
-#include "springopt/types.hpp"
 
 namespace springopt::cli {
 
@@ -78,27 +75,23 @@ int run_report(int argc, char** argv) {
   if (gnuplot.empty()) throw InputError("gnuplot not found: install it with `apt-get install gnuplot-nox`");
   o.gnuplot = gnuplot;
 
-  nlohmann::json results = load_results_document(a.positional[0]);
   ResultsReadOptions ro;
   ro.problem_file = a.value("problem");
   ro.problem_optional = true;  // the report says what it cannot draw without it
-  const Results typed = results_from_json(results, a.positional[0], ro);
-  // Threads and timings are run metadata, in the run record beside the file (run_record.hpp).
-  if (const auto run = matching_run_record(a.positional[0])) {
-    results["timing"] = run->at("timing");
-    if (run->contains("threads")) results["search"]["threads"] = run->at("threads");
+  const Results typed = load_results(a.positional[0], ro);
+  if (typed.shard_count > 1) {
+    const std::string k = std::to_string(typed.shard_index), n = std::to_string(typed.shard_count);
+    throw InputError(a.positional[0] + ": /search/shard: value {\"count\":" + n + ",\"index\":" + k + "}: is shard " + k +
+                     " of " + n + ", a partial result: combine the shards with 'springopt merge' and report that");
   }
-  const nlohmann::json& shard = results.at("search").at("shard");
-  if (shard.at("count").get<long long>() > 1)
-    throw InputError(input_error_message(a.positional[0], "/search/shard", shard,
-                                         "is shard " + shard.at("index").dump() + " of " + shard.at("count").dump() +
-                                             ", a partial result: combine the shards with 'springopt merge' and report that"));
+  // Threads and timings are run metadata, in the run record beside the file (run_times.hpp).
+  o.run = run_times(typed);
   const auto t0 = std::chrono::steady_clock::now();
   for (const std::string& n : typed.problem_notes) std::fprintf(stderr, "springopt report: warning: %s\n", n.c_str());
   const std::vector<std::string>& problem_notes = typed.problem_notes;
 
   const DesignFigureData designs = design_figure_data(typed, mo);
-  const ReportOutcome r = write_report_folder(typed, results, designs, o, *out);
+  const ReportOutcome r = write_report_folder(typed, designs, o, *out);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string shown = *out;
   while (shown.size() > 1 && shown.back() == '/') shown.pop_back();

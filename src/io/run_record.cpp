@@ -1,5 +1,6 @@
 // The run record beside a results file (run_record.hpp, docs/RESULTS-FORMAT.md).
 #include "springopt/io/run_record.hpp"
+#include "springopt/io/run_times.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "springopt/digest.hpp"
+#include "springopt/io/json_util.hpp"
 
 namespace springopt {
 namespace {
@@ -87,6 +89,34 @@ std::optional<json> matching_run_record(const std::string& results_file) {
   std::optional<json> r = read_record(run_record_file(results_file));
   if (!r || r->at("results_sha256") != sha256_file(results_file)) return std::nullopt;
   return r;
+}
+
+namespace {
+
+// The figures of a "timing" object and a thread count over those of `t` (absent keys keep them).
+void take_times(const json& timing, const json& threads, RunTimes* t) {
+  for (const auto& [key, field] : {std::pair<const char*, double*>{"wall_s", &t->wall_s},
+                                   {"evaluation_s_total", &t->evaluation_s_total},
+                                   {"evaluation_s_median", &t->evaluation_s_median}})
+    if (timing.is_object() && timing.contains(key) && timing.at(key).is_number()) *field = timing.at(key).get<double>();
+  if (threads.is_number_integer()) t->threads = threads.get<int>();
+}
+
+}  // namespace
+
+RunTimes run_times(const Results& r) {
+  RunTimes t;
+  if (r.file.empty()) return t;
+  if (r.format == kResultsFormatV1) {  // the file held them (validate_results checked their types)
+    const json j = read_json_file(r.file);
+    const json& search = j.at("search");
+    take_times(j.value("timing", json()), search.value("threads", json()), &t);
+  }
+  if (const std::optional<json> run = matching_run_record(r.file)) {
+    t.wall_s = t.evaluation_s_total = t.evaluation_s_median = RunTimes::kNaN;  // the record's timing replaces the file's
+    take_times(run->at("timing"), run->value("threads", json()), &t);
+  }
+  return t;
 }
 
 }  // namespace springopt

@@ -7,7 +7,7 @@
 
 namespace springopt::report_detail {
 
-std::vector<Fig> checks_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,
+std::vector<Fig> checks_figures(const Results& results, const std::vector<Row>& rows, const Marks& mk,
                                 std::vector<std::string>* notes) {
   std::vector<std::string> names;
   std::map<std::string, std::map<std::string, std::size_t>> counts;
@@ -53,7 +53,7 @@ std::vector<Fig> checks_figures(const json& results, const std::vector<Row>& row
   f.title = "Manufacturability checks: designs passing each check";
   std::string sub = "problem " + problem_name(results) + ": " + std::to_string(with) + " designs with checks";
   if (mk.selected && *mk.selected < rows.size()) sub += "; selected #" + std::to_string(*mk.selected) + ": " + design_text(rows[*mk.selected]);
-  f.subtitles = {sub, model_line(results)};
+  f.subtitles = {sub, model_line(results.model)};
   f.height = 750;
   std::ostringstream b;
   b << "set style data histograms\nset style histogram rowstacked\nset style fill solid 0.85 border rgb '#333333'\n"

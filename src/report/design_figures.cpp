@@ -15,7 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
-std::vector<Fig> design_figures(const json& results, const DesignMaps& dm, const DesignContext& dc,
+std::vector<Fig> design_figures(const Results& results, const DesignMaps& dm, const DesignContext& dc,
                                 std::vector<std::string>* notes) {
   std::vector<Fig> figs;
   for (const std::string& n : dm.notes) notes->push_back(n);
@@ -29,7 +29,7 @@ std::vector<Fig> design_figures(const json& results, const DesignMaps& dm, const
 
   const std::string design_line = dc.label + " #" + std::to_string(row.id) + ": " + design_text(row) + ", " +
                                   material_text(row) + ", H0=" + fmt(s.H0) + " m";
-  const std::string grid_line = model_line(results) + "; map " + std::to_string(ny) + " × " + std::to_string(nt) + " cells (y × θ)";
+  const std::string grid_line = model_line(results.model) + "; map " + std::to_string(ny) + " × " + std::to_string(nt) + " cells (y × θ)";
   const double dth = (lim.theta_max - lim.theta_min) / nt, dyy = (lim.y_max - lim.y_min) / ny;
   const std::string mapfile = dc.role + "-map.dat";
 
@@ -155,7 +155,7 @@ std::vector<Fig> design_figures(const json& results, const DesignMaps& dm, const
     f.files = {{tf, td.str()}};
     f.meta.title = "Cable tensions of " + who + " over y at θ = " + fmt(th) + " rad";
     f.title = "Cable tensions T_1, T_2 over y at θ = " + fmt(th) + " rad (" + fmt(th * 180 / kPi, 3) + "°)";
-    f.subtitles = {design_line, model_line(results) + "; " + std::to_string(N) + " samples in y"};
+    f.subtitles = {design_line, model_line(results.model) + "; " + std::to_string(N) + " samples in y"};
     std::ostringstream b;
     b << "set xlabel 'y, height of the platform centre [m]'\nset ylabel 'cable tension [N]'\n"
       << "set xrange [" << dat(lim.y_min) << ":" << dat(lim.y_max) << "]\n"

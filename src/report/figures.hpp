@@ -11,6 +11,7 @@
 
 #include "gnuplot.hpp"
 #include "rows.hpp"
+#include "springopt/front_selection.hpp"
 #include "springopt/report.hpp"
 
 namespace springopt::report_detail {
@@ -31,15 +32,15 @@ struct Box {
 
 /// The Pareto front of the results' first two objectives and its zoom on the selection;
 /// with three objectives the three pairs (pareto_figures.cpp).
-std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,
-                                std::vector<std::string>* notes);
+std::vector<Fig> pareto_figures(const Results& results, const FrontSummary& front, const std::vector<Row>& rows,
+                                const Marks& mk, std::vector<std::string>* notes);
 
 /// varying_parameters and stage_views (report.hpp) over the rows (stage_figures.cpp).
 std::vector<std::string> varying_parameters(const std::vector<Row>& rows, const std::vector<std::size_t>& ids);
 std::vector<LineView> stage_views(const std::vector<Row>& rows, const std::vector<std::size_t>& members);
 
 /// Per stage, A_w and min f_J against the varying parameters (stage_figures.cpp).
-std::vector<Fig> stage_figures(const json& results, const SearchOutcome& out, const std::vector<Row>& rows, const Marks& mk,
+std::vector<Fig> stage_figures(const Results& results, const std::vector<Row>& rows, const Marks& mk,
                                std::vector<std::string>* notes);
 
 struct DesignContext {
@@ -51,11 +52,11 @@ struct DesignContext {
 /// The workspace by reason, the cable tensions at one θ, the spring index f and the joint
 /// index f_J of one design, drawn from its maps (design_maps.hpp; design_figures.cpp).
 /// Adds the maps' notes to `notes`; none of the figures when the design was not drawn.
-std::vector<Fig> design_figures(const json& results, const DesignMaps& maps, const DesignContext& dc,
+std::vector<Fig> design_figures(const Results& results, const DesignMaps& maps, const DesignContext& dc,
                                 std::vector<std::string>* notes);
 
 /// The manufacturability checks of the designs that carry them (checks_figure.cpp).
-std::vector<Fig> checks_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,
+std::vector<Fig> checks_figures(const Results& results, const std::vector<Row>& rows, const Marks& mk,
                                 std::vector<std::string>* notes);
 
 }  // namespace springopt::report_detail

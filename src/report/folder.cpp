@@ -20,7 +20,7 @@ namespace springopt {
 
 using namespace report_detail;
 
-ReportOutcome write_report_folder(const Results& typed, const json& results, const DesignFigureData& dd, const ReportOptions& o, const std::string& dir_name) {
+ReportOutcome write_report_folder(const Results& results, const DesignFigureData& dd, const ReportOptions& o, const std::string& dir_name) {
   fs::path dir(dir_name);
   while (dir.has_filename() == false && dir.has_parent_path() && dir != dir.root_path()) dir = dir.parent_path();  // "out/" → "out"
   if (dir.empty() || dir == dir.root_path() || dir.filename() == "." || dir.filename() == "..")
@@ -43,7 +43,7 @@ ReportOutcome write_report_folder(const Results& typed, const json& results, con
     throw InputError("--out \"" + dir_name + "\": cannot create the folder " + tmp.string() + ": " + ec.message());
   ReportOutcome out;
   try {
-    out = write_report(typed, results, dd, o, tmp.string());
+    out = write_report(results, dd, o, tmp.string());
     if (fs::exists(dir)) {
       const fs::path old = dir.string() + ".old-" + pid;
       fs::remove_all(old, ec);

@@ -9,9 +9,6 @@
 
 namespace springopt::report_detail {
 
-double num(const json& v) { return v.is_number() ? v.get<double>() : kNaN; }
-double num(const json& j, const char* key) { return j.is_object() && j.contains(key) ? num(j.at(key)) : kNaN; }
-
 std::string fmt(double v, int prec) {
   if (std::isnan(v)) return "NaN";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";

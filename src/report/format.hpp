@@ -1,22 +1,15 @@
-// Numbers and text of the report (internal to springopt_report; not installed): JSON
-// numbers read leniently, and numbers written for data files and for people.
+// Numbers and text of the report (internal to springopt_report; not installed): numbers
+// written for data files and for people.
 #pragma once
 
 #include <filesystem>
 #include <limits>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 namespace springopt::report_detail {
 
 namespace fs = std::filesystem;
-using json = nlohmann::json;
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// A JSON number as a double; NaN for any other value, and for a key `j` does not have.
-double num(const json& v);
-double num(const json& j, const char* key);
 
 /// `v` with `prec` significant digits ("NaN", "inf", "-inf" when not finite).
 std::string fmt(double v, int prec = 6);

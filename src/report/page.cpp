@@ -11,7 +11,9 @@
 #include "front_table.hpp"
 #include "gnuplot.hpp"
 #include "html.hpp"
-#include "springopt/io/evaluation.hpp"
+#include "springopt/datasheet.hpp"
+#include "springopt/enum_names.hpp"
+#include "springopt/front_selection.hpp"
 #include "springopt/verdict.hpp"
 
 namespace springopt {
@@ -30,33 +32,53 @@ std::vector<std::string> design_cells(const Row& r) {
 const std::vector<std::string> kDesignHead = {"id", "n", "material", "R [m]", "r [m]", "H0 [m]", "A_w [m·rad]", "± [m·rad]",
                                               "A_xy [m²]", "min f_J [SI]", "admissible"};
 
-std::string margin_table(const json& results, const json& other, const std::vector<Row>& rows, const Marks& mk) {
-  if (!other.is_object() || !other.contains("margin_of_selected") || !mk.selected) return "";
-  const json& m = other.at("margin_of_selected");
+// The margins of the selected design over design `other` (margins(), results.hpp) on each
+// criterion of a lexicographic rule, or on each objective of a front rule (it has none).
+std::string margin_table(const Results& r, std::size_t other, const std::vector<Row>& rows, const Marks& mk) {
+  if (!mk.selected || *mk.selected >= rows.size() || other >= rows.size()) return "";
+  const std::vector<FigureMargin> m = margins(r.study, *rows[*mk.selected].e, *rows[other].e);
+  std::vector<std::pair<std::string, bool>> by;  // figure, maximise
+  for (const Criterion& c : r.study.selection.criteria) by.push_back({c.figure, c.maximise});
+  if (by.empty())
+    for (const Objective& o : r.study.objectives) by.push_back({o.figure, o.maximise});
   std::vector<std::vector<std::string>> body;
-  const auto oid = id_of(other);
-  // A lexicographic rule's criteria; a front rule's objectives (it has no criteria).
-  json by = results.value("selection_rule", json::object()).value("criteria", json::array());
-  if (by.empty()) by = results.value("objectives", json::array());
-  auto value = [&](const Row& r, const std::string& fig) { return row_figure(r, fig); };
-  for (const json& c : by) {
-    const std::string fig = c.value("figure", std::string("?"));
-    const double sel = value(rows[*mk.selected], fig);
-    const double oth = oid && *oid < rows.size() ? value(rows[*oid], fig) : kNaN;
-    body.push_back({fig + " (" + c.value("sense", std::string("?")) + ")", human(sel, 8), human(oth, 8), human(num(m, fig.c_str()), 4),
-                    human(num(m, (fig + "_relative").c_str()), 3),
-                    m.contains(fig + "_tied") && m.at(fig + "_tied").is_boolean() ? (m.at(fig + "_tied").get<bool>() ? "tied" : "not tied") : "—"});
+  for (const auto& [fig, max] : by) {
+    // The last margin of the figure (the results file keeps one per figure name: the last).
+    const auto it = std::find_if(m.rbegin(), m.rend(), [&, fig = fig](const FigureMargin& f) { return f.figure == fig; });
+    const bool found = it != m.rend();
+    body.push_back({fig + (max ? " (max)" : " (min)"), human(row_figure(rows[*mk.selected], fig), 8), human(row_figure(rows[other], fig), 8),
+                    human(found ? it->difference : kNaN, 4), human(found ? it->relative : kNaN, 3),
+                    found ? (it->tied ? "tied" : "not tied") : "—"});
   }
   return table({"criterion", "selected", "this design", "margin (selected − this)", "relative", "tie rule"}, body);
 }
 
-std::string tie_text(const json& tie) {
-  const std::string k = tie.value("kind", std::string("none"));
-  if (k == "none") return "exact equality only";
-  if (k == "error_estimate") return "within the error estimates (|a − b| ≤ err_a + err_b)";
-  if (k == "relative") return "relative tolerance " + fmt(num(tie, "value"));
-  if (k == "absolute") return "absolute tolerance " + fmt(num(tie, "value"));
-  return k;
+std::string tie_text(const TieRule& tie) {
+  switch (tie.kind) {
+    case TieRule::Kind::none: return "exact equality only";
+    case TieRule::Kind::error_estimate: return "within the error estimates (|a − b| ≤ err_a + err_b)";
+    case TieRule::Kind::relative: return "relative tolerance " + fmt(tie.value);
+    case TieRule::Kind::absolute: return "absolute tolerance " + fmt(tie.value);
+    default: return io::name_of(io::kTieKinds, tie.kind);
+  }
+}
+
+// What a results file's "constraints" entry shows: "FIGURE OP VALUE". A constraint on a
+// maker's check has no figure, operator or value there, so it reads "? ? NaN" (as the report
+// has always shown it).
+std::string constraint_text(const FigureConstraint& c) {
+  if (!c.check.empty()) return "? ? " + fmt(kNaN);
+  return c.figure + (c.at_least ? " >= " : " <= ") + fmt(c.value);
+}
+
+// The data sheet of each design that has one in the results file (the rows in full detail),
+// computed as the writer computes it: datasheet() in the problem. None without a problem.
+std::vector<std::optional<Datasheet>> datasheets_of(const Results& r) {
+  std::vector<std::optional<Datasheet>> sheets(r.outcome.evaluations.size());
+  if (!r.problem) return sheets;
+  for (std::size_t i = 0; i < sheets.size(); ++i)
+    if (i >= r.compact.size() || !r.compact[i]) sheets[i] = datasheet(*r.problem, r.outcome.evaluations[i]);
+  return sheets;
 }
 
 std::string figure_html(const ReportFigure& f, int number) {
@@ -81,25 +103,32 @@ const char* kCss =
 
 }  // namespace
 
-ReportOutcome write_report(const Results& typed, const json& results, const DesignFigureData& dd, const ReportOptions& o, const std::string& dir_name) {
+ReportOutcome write_report(const Results& results, const DesignFigureData& dd, const ReportOptions& o, const std::string& dir_name) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(dir_name);
   ReportOutcome out;
-  const SearchOutcome& outcome = typed.outcome;
+  const SearchOutcome& outcome = results.outcome;
   std::vector<Row> rows = rows_of(outcome);
-  for (Row& r : rows) r.admissible_text = admissibility_text(typed, r.id);
+  for (Row& r : rows) r.admissible_text = admissibility_text(results, r.id);
   {
     std::set<std::size_t> members;
     for (const StageOutcome& st : outcome.stages) members.insert(st.members.begin(), st.members.end());
     for (Row& r : rows) r.searched = members.count(r.id) > 0;
   }
-  const json& ref_json = results.contains("reference") ? results.at("reference") : json();
-  const Marks mk = marks_of(outcome, id_of(ref_json), ref_json.is_object() ? ref_json.value("label", std::string("reference")) : "");
+  const SearchSpec& study = results.study;
+  const std::optional<std::size_t> ref_id = results.reference ? std::optional<std::size_t>(results.reference->id) : std::nullopt;
+  const Marks mk = marks_of(outcome, ref_id, study.reference_label);
+  const FrontSummary front = front_summary(study, outcome);
+  const std::vector<std::optional<Datasheet>> sheets = datasheets_of(results);
   for (const std::string& n : dd.problem_notes) out.notes.push_back(n);
+  if (!results.problem)
+    out.notes.push_back("Data sheets (of the selected design, and the front table's data-sheet columns): omitted, they are "
+                        "computed in the problem (its /checks end coils and ends, its /tolerances grade); pass --problem "
+                        "PROBLEM.json.");
 
   std::vector<Fig> figs;
-  for (auto& f : pareto_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
-  for (auto& f : stage_figures(results, outcome, rows, mk, &out.notes)) figs.push_back(std::move(f));
+  for (auto& f : pareto_figures(results, front, rows, mk, &out.notes)) figs.push_back(std::move(f));
+  for (auto& f : stage_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
   if (dd.problem_source) {
     struct Drawn {
       DesignContext dc;
@@ -143,22 +172,17 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Design review: " << html(name)
     << " (springopt)</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n";
   h << "<h1>Design review of the spring of a cable-driven hybrid joint: " << html(name) << "</h1>\n";
-  h << "<p class=\"verdict\"><strong>" << html(verdict(typed)) << "</strong></p>\n";
-  const json& pr = results.at("problem");
-  const json doc = pr.is_object() ? pr.value("document", json::object()) : json::object();
-  if (doc.is_object() && doc.contains("description") && doc.at("description").is_string())
-    h << "<p>" << html(doc.at("description").get<std::string>()) << "</p>\n";
+  h << "<p class=\"verdict\"><strong>" << html(verdict(results)) << "</strong></p>\n";
+  if (results.problem && !results.problem->description.empty()) h << "<p>" << html(results.problem->description) << "</p>\n";
   std::vector<std::vector<std::string>> info = {
       {"problem", name},
-      {"problem file (as recorded)", pr.is_object() ? pr.value("file", std::string("?")) : "?"},
+      {"problem file (as recorded)", results.recorded.file},
       {"results file", o.results_file.empty() ? "—" : o.results_file},
-      {"results written by", "springopt " + results.value("springopt_version", std::string("?"))},
+      {"results written by", "springopt " + results.version},
       {"report written by", std::string("springopt ") + SPRINGOPT_VERSION + ", " + gp_version},
-      {"model options", model_line(results).substr(7)},
-      {"search", results.contains("search") ? results.at("search").value("method", std::string("?")) + " over a " +
-                                                   results.at("search").value("space", std::string("?")) + " space (" +
-                                                   results.at("search").value("source", std::string("?")) + ")"
-                                             : "?"},
+      {"model options", model_line(results.model).substr(7)},
+      {"search", std::string(io::name_of(io::kMethods, study.method)) + " over a " + io::name_of(io::kSpaceKinds, study.kind) +
+                     " space (" + study.space_source + ")"},
       {"designs evaluated", std::to_string(rows.size())},
       {"design figures computed in", dd.problem_source ? *dd.problem_source : "— (no problem)"}};
   h << table({"", ""}, info);
@@ -168,34 +192,29 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
   }
 
   // Why the designs that are out are out (docs/RESULTS-FORMAT.md, reasons_summary).
-  if (results.contains("reasons_summary") && results.at("reasons_summary").is_array() &&
-      !results.at("reasons_summary").empty()) {
+  const std::vector<ReasonCount> reasons = reason_counts(study, outcome);
+  if (!reasons.empty()) {
     h << "<h2 id=\"reasons\">Why designs are out</h2>\n<p>Each rule with the number of designs it puts out (a design "
          "can fail several); every design's own reasons, with its value and limit, are in the results file under "
          "<code>designs[i].reasons</code>.</p>\n";
     std::vector<std::vector<std::string>> body;
-    for (const json& r : results.at("reasons_summary"))
-      body.push_back({std::to_string(r.value("designs", 0)), r.value("rule", std::string("?")), r.value("kind", std::string("?")),
-                      r.value("status", std::string("?"))});
+    for (const ReasonCount& r : reasons) body.push_back({std::to_string(r.designs), r.rule, r.kind, r.status});
     h << table({"designs", "rule", "kind", "status"}, body);
   }
 
   // Selection.
   h << "<h2 id=\"selection\">Selection</h2>\n";
-  const json rule = results.value("selection_rule", json::object());
   std::vector<std::vector<std::string>> crit;
   int ci = 1;
-  for (const json& c : rule.value("criteria", json::array()))
-    crit.push_back({std::to_string(ci++), c.value("figure", std::string("?")), c.value("sense", std::string("?")) == "max" ? "larger is better" : "smaller is better",
-                    tie_text(c.value("tie", json::object()))});
-  h << "<p>Rule: " << html(rule.value("rule", std::string("?"))) << " — the criteria in order; a design stays in the running while it "
+  for (const Criterion& c : study.selection.criteria)
+    crit.push_back({std::to_string(ci++), c.figure, c.maximise ? "larger is better" : "smaller is better", tie_text(c.tie)});
+  h << "<p>Rule: " << html(io::name_of(io::kSelectionKinds, study.selection.kind)) << " — the criteria in order; a design stays in the running while it "
        "ties with the leader of each criterion.</p>\n"
     << table({"#", "figure", "sense", "ties"}, crit);
   std::vector<std::vector<std::string>> oc;
-  for (const json& ob : results.value("objectives", json::array())) oc.push_back({"objective (Pareto front)", ob.value("figure", std::string("?")) + " " + ob.value("sense", std::string("?"))});
-  for (const json& c : results.value("constraints", json::array()))
-    oc.push_back({"constraint", c.value("figure", std::string("?")) + " " + c.value("op", std::string("?")) + " " + fmt(num(c, "value"))});
-  if (oc.empty() || results.value("constraints", json::array()).empty()) oc.push_back({"constraints", "none"});
+  for (const Objective& ob : study.objectives) oc.push_back({"objective (Pareto front)", ob.figure + (ob.maximise ? " max" : " min")});
+  for (const FigureConstraint& c : study.constraints) oc.push_back({"constraint", constraint_text(c)});
+  if (oc.empty() || study.constraints.empty()) oc.push_back({"constraints", "none"});
   h << table({"", ""}, oc);
   if (mk.selected && *mk.selected < rows.size()) {
     const Row& s = rows[*mk.selected];
@@ -204,8 +223,7 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
       << table(kDesignHead, {design_cells(s)});
     if (std::isfinite(s.fJ_theta)) h << "<p>min f_J is reached at θ = " << fmt(s.fJ_theta, 5) << " rad, y = " << fmt(s.fJ_y, 5) << " m.</p>\n";
     h << "<p>Explanation of the selection:</p>\n<pre>" << html(outcome.explanation) << "</pre>\n";
-    const std::string sheet = report_html::datasheet_table(results.at("designs").at(s.id));
-    if (!sheet.empty()) h << "<h4>Spring data sheet of the selected design</h4>\n" << sheet;
+    if (sheets[s.id]) h << "<h4>Spring data sheet of the selected design</h4>\n" << report_html::datasheet_table(*sheets[s.id]);
   } else {
     h << "<p class=\"note\">No admissible design: nothing was selected.</p>\n";
   }
@@ -219,15 +237,15 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
   if (mk.runner_up && *mk.runner_up < rows.size()) {
     h << "<h3>Runner-up</h3>\n<p>#" << *mk.runner_up << ": " << html(design_text(rows[*mk.runner_up])) << "</p>\n"
       << table(kDesignHead, {design_cells(rows[*mk.runner_up])}) << "<p>Margins of the selected design over the runner-up:</p>\n"
-      << margin_table(results, results.at("runner_up"), rows, mk);
+      << margin_table(results, *mk.runner_up, rows, mk);
   }
   if (mk.reference && *mk.reference < rows.size()) {
-    const json& ref = results.at("reference");
+    const ReferenceReport& ref = *results.reference;
     h << "<h3>Reference: " << html(mk.reference_label) << "</h3>\n<p>#" << *mk.reference << ": " << html(design_text(rows[*mk.reference]))
-      << ". In the optimal set: " << (ref.value("in_optimal_set", false) ? "yes" : "no") << "; selected: " << (ref.value("is_selected", false) ? "yes" : "no")
-      << "; evaluated in the final stage: " << (ref.value("evaluated_in_final_stage", false) ? "yes" : "no") << ".</p>\n"
+      << ". In the optimal set: " << (ref.in_optimal_set ? "yes" : "no") << "; selected: " << (ref.is_selected ? "yes" : "no")
+      << "; evaluated in the final stage: " << (ref.evaluated_in_final_stage ? "yes" : "no") << ".</p>\n"
       << table(kDesignHead, {design_cells(rows[*mk.reference])}) << "<p>Margins of the selected design over the reference:</p>\n"
-      << margin_table(results, ref, rows, mk);
+      << margin_table(results, *mk.reference, rows, mk);
   }
 
   int number = 1;
@@ -237,7 +255,7 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
   };
   h << "<h2 id=\"pareto\">Pareto front</h2>\n";
   section_figs("pareto");
-  h << report_html::front_table(results);
+  h << report_html::front_table(results, front, sheets);
 
   // Stages.
   h << "<h2 id=\"stages\">Stages</h2>\n";
@@ -314,26 +332,23 @@ ReportOutcome write_report(const Results& typed, const json& results, const Desi
     }
   }
 
-  if (results.contains("nlopt") && results.at("nlopt").is_array()) {
+  if (!outcome.nlopt.empty()) {
     h << "<h2 id=\"nlopt\">NLopt</h2>\n";
     std::vector<std::vector<std::string>> body;
-    for (const json& n : results.at("nlopt")) {
-      const json co = n.value("continuous_optimum", json::object());
-      body.push_back({std::to_string(n.value("material", 0)), n.value("global_algorithm", std::string()) + " → " + n.value("local_algorithm", std::string()),
-                      n.value("global_result_name", std::string()) + " / " + n.value("local_result_name", std::string()),
-                      std::to_string(n.value("evaluations", 0)), "n=" + fmt(num(co, "n")) + ", R=" + fmt(num(co, "R")) + ", r=" + fmt(num(co, "r")),
-                      fmt(num(co, "objective"))});
-    }
+    for (const NloptOutcome& n : outcome.nlopt)
+      body.push_back({std::to_string(n.material), n.global_algorithm + " → " + n.local_algorithm,
+                      n.global_result_name + " / " + n.local_result_name, std::to_string(n.evaluations),
+                      "n=" + fmt(n.n) + ", R=" + fmt(n.R) + ", r=" + fmt(n.r), fmt(n.objective)});
     h << table({"material", "algorithms", "results", "evaluations", "continuous optimum", "objective"}, body);
   }
 
   h << "<h2 id=\"timing\">Timings</h2>\n";
-  const json tm = results.value("timing", json::object());
+  const RunTimes& tm = o.run;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  h << table({"", ""}, {{"optimisation wall time", human(num(tm, "wall_s"), 4) + " s"},
-                        {"evaluations, total", human(num(tm, "evaluation_s_total"), 4) + " s"},
-                        {"evaluation, median", human(num(tm, "evaluation_s_median"), 4) + " s"},
-                        {"threads", results.contains("search") && results.at("search").contains("threads") ? std::to_string(results.at("search").value("threads", 0)) : "—"},
+  h << table({"", ""}, {{"optimisation wall time", human(tm.wall_s, 4) + " s"},
+                        {"evaluations, total", human(tm.evaluation_s_total, 4) + " s"},
+                        {"evaluation, median", human(tm.evaluation_s_median, 4) + " s"},
+                        {"threads", tm.threads > 0 ? std::to_string(tm.threads) : "—"},
                         {"report: workspace maps", fmt(out.map_s, 3) + " s"},
                         {"report: total (before this page)", fmt(out.wall_s, 3) + " s"}});
   h << "<h2 id=\"files\">Files</h2>\n<p>Every figure is in this folder as PNG and SVG, with the gnuplot script (<code>.gp</code>) "

@@ -14,13 +14,13 @@ namespace {
 // The front figure of objectives `ia` (abscissa) and `ib` (ordinate); with its zoom for the
 // first pair. With more than two objectives each figure is a projection of the front: its
 // members are drawn as points, not joined, since they need not be non-dominated in the pair.
-std::vector<Fig> pareto_pair_figures(const json& results, const std::vector<Row>& all_rows, const Marks& mk,
-                                     std::vector<std::string>* notes, std::size_t ia, std::size_t ib) {
+std::vector<Fig> pareto_pair_figures(const Results& results, const FrontSummary& fs, const std::vector<Row>& all_rows,
+                                     const Marks& mk, std::vector<std::string>* notes, std::size_t ia, std::size_t ib) {
   // The default axes are A_w and min_fJ. The plotting code below keeps its field names:
   // A_w is the abscissa, min_fJ the ordinate.
-  const json objs = results.value("objectives", json::array());
-  const std::string fx = objs.size() > ia ? objs[ia].value("figure", std::string("A_w")) : "A_w";
-  const std::string fy = objs.size() > ib ? objs[ib].value("figure", std::string("min_fJ")) : "min_fJ";
+  const std::vector<Objective>& objs = results.study.objectives;
+  const std::string fx = objs.size() > ia ? objs[ia].figure : "A_w";
+  const std::string fy = objs.size() > ib ? objs[ib].figure : "min_fJ";
   const bool first = ia == 0 && ib == 1, projection = objs.size() > 2;
   const std::string stem = first ? "pareto" : "pareto-" + fx + "-" + fy, datname = stem + ".dat";
   std::vector<Row> rows = all_rows;
@@ -42,12 +42,9 @@ std::vector<Fig> pareto_pair_figures(const json& results, const std::vector<Row>
     return t;
   };
   const std::string pair = (fx == "A_w" ? "A_w" : literal(fx)) + " against " + (fy == "min_fJ" ? "min f_J" : literal(fy));
-  std::optional<std::size_t> knee;
-  if (results.contains("front") && results.at("front").is_object()) knee = id_of(results.at("front").value("knee", json()));
-  const std::string knee_note = results.contains("front") && results.at("front").is_object()
-                                    ? results.at("front").value("knee_note", std::string()) : std::string();
-  const std::string front_of = results.contains("front") && results.at("front").is_object()
-                                   ? results.at("front").value("of", std::string()) : std::string();
+  const std::optional<std::size_t> knee = fs.knee;
+  const std::string& knee_note = fs.knee_note;
+  const std::string& front_of = fs.of;
   std::vector<const Row*> adm;
   std::size_t undefined = 0, inadmissible = 0;
   for (const Row& r : rows) {
@@ -106,8 +103,7 @@ std::vector<Fig> pareto_pair_figures(const json& results, const std::vector<Row>
   const std::string data = d.str();
 
   std::string objectives;
-  for (const json& o : results.value("objectives", json::array()))
-    objectives += (objectives.empty() ? "" : ", ") + o.value("figure", std::string("?")) + " (" + o.value("sense", std::string("?")) + ")";
+  for (const Objective& o : objs) objectives += (objectives.empty() ? "" : ", ") + o.figure + (o.maximise ? " (max)" : " (min)");
 
   auto build = [&](bool zoom) {
     Fig f;
@@ -119,7 +115,7 @@ std::vector<Fig> pareto_pair_figures(const json& results, const std::vector<Row>
     f.title = zoom ? "Pareto front (zoom): " + pair : "Pareto front: " + pair;
     f.subtitles = {"problem " + problem_name(results) + ": " + std::to_string(adm.size()) + " admissible designs of " +
                        std::to_string(rows.size()) + " evaluated",
-                   model_line(results)};
+                   model_line(results.model)};
     if (valid(mk.selected)) f.subtitles.insert(f.subtitles.begin() + 1, "selected #" + std::to_string(*mk.selected) + ": " + design_text(rows[*mk.selected]));
     if (!zoom) f.files = {{datname, data}};
     std::ostringstream b;
@@ -290,13 +286,13 @@ std::vector<Fig> pareto_pair_figures(const json& results, const std::vector<Row>
 
 }  // namespace
 
-std::vector<Fig> pareto_figures(const json& results, const std::vector<Row>& rows, const Marks& mk,
-                                std::vector<std::string>* notes) {
-  const std::size_t m = results.value("objectives", json::array()).size();
-  if (m != 3) return pareto_pair_figures(results, rows, mk, notes, 0, 1);
+std::vector<Fig> pareto_figures(const Results& results, const FrontSummary& front, const std::vector<Row>& rows,
+                                const Marks& mk, std::vector<std::string>* notes) {
+  const std::size_t m = results.study.objectives.size();
+  if (m != 3) return pareto_pair_figures(results, front, rows, mk, notes, 0, 1);
   std::vector<Fig> out;
   for (auto [a, b] : {std::pair<std::size_t, std::size_t>{0, 1}, {0, 2}, {1, 2}})
-    for (Fig& f : pareto_pair_figures(results, rows, mk, notes, a, b)) out.push_back(std::move(f));
+    for (Fig& f : pareto_pair_figures(results, front, rows, mk, notes, a, b)) out.push_back(std::move(f));
   return out;
 }
 

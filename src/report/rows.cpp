@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "springopt/figures.hpp"
-#include "springopt/io/enums.hpp"
+#include "springopt/enum_names.hpp"
 
 
 namespace springopt::report_detail {
@@ -86,40 +86,22 @@ std::string param_value_text(const std::string& p, double v, const std::vector<R
   return p + " = " + fmt(v * 1e3) + " mm";
 }
 
-std::string model_line(const json& results) {
-  const json m = results.value("model", json::object());
-  const json w = m.value("workspace", json::object());
+std::string model_line(const ModelOptions& m) {
+  const WorkspaceOptions& w = m.workspace;
   std::ostringstream s;
-  s << "model: dx_form=" << m.value("dx_form", std::string("?")) << ", coil_integral=" << m.value("coil_integral", std::string("?"));
-  if (m.value("coil_integral", std::string()) == "gauss_legendre") s << ", quadrature_nodes=" << m.value("quadrature_nodes", 0);
-  s << ", ny=" << w.value("ny", 0) << ", ntheta=" << w.value("ntheta", 0) << ", tol=" << fmt(num(w, "area_rel_tol"))
-    << ", max_depth=" << w.value("max_depth", 0);
+  s << "model: dx_form=" << io::name_of(io::kDxForms, m.spring.dx_form)
+    << ", coil_integral=" << io::name_of(io::kCoilIntegrals, m.spring.integral);
+  if (m.spring.integral == CoilIntegral::gauss_legendre) s << ", quadrature_nodes=" << m.spring.quadrature_nodes;
+  s << ", ny=" << w.ny << ", ntheta=" << w.ntheta << ", tol=" << fmt(w.area_rel_tol) << ", max_depth=" << w.max_depth;
   return s.str();
 }
 
-std::string problem_name(const json& results) {
-  const json& p = results.at("problem");
-  return p.is_object() && p.contains("name") && p.at("name").is_string() ? p.at("name").get<std::string>() : "(unnamed)";
-}
-
-std::optional<std::size_t> id_of(const json& j) {
-  if (j.is_object() && j.contains("id") && j.at("id").is_number_unsigned()) return j.at("id").get<std::size_t>();
-  if (j.is_number_unsigned()) return j.get<std::size_t>();
-  return std::nullopt;
-}
+std::string problem_name(const Results& r) { return r.recorded.name.empty() ? "(unnamed)" : r.recorded.name; }
 
 std::optional<std::size_t> selected_of(const SelectionResult& s) {
   std::optional<std::size_t> id;
   if (s.selected != SelectionResult::npos) id.emplace(s.selected);
   return id;
-}
-
-std::vector<std::size_t> ids_of(const json& j) {
-  std::vector<std::size_t> v;
-  if (j.is_array())
-    for (const json& e : j)
-      if (e.is_number_unsigned()) v.push_back(e.get<std::size_t>());
-  return v;
 }
 
 Marks marks_of(const SearchOutcome& out, std::optional<std::size_t> reference, const std::string& reference_label) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "format.hpp"
-#include "springopt/search.hpp"
+#include "springopt/results.hpp"
 
 namespace springopt::report_detail {
 
@@ -45,15 +45,11 @@ bool is_length(const std::string& p);
 /// A line's title in a stage figure: "n = 10", "R = 15 mm", or the material's text.
 std::string param_value_text(const std::string& p, double v, const std::vector<Row>& rows);
 /// "model: dx_form=…, coil_integral=…, ny=…, ntheta=…, tol=…, max_depth=…".
-std::string model_line(const json& results);
-/// /problem/name, or "(unnamed)".
-std::string problem_name(const json& results);
-/// The id of a {"id": …} object or a bare id; nothing for anything else.
-std::optional<std::size_t> id_of(const json& j);
+std::string model_line(const ModelOptions& m);
+/// The recorded problem's name, or "(unnamed)".
+std::string problem_name(const Results& r);
 /// The selected design of a selection; nothing when it has none.
 std::optional<std::size_t> selected_of(const SelectionResult& s);
-/// The ids of an array (entries that are not ids are skipped).
-std::vector<std::size_t> ids_of(const json& j);
 
 struct Marks {
   std::optional<std::size_t> selected, reference, runner_up;

@@ -122,15 +122,15 @@ std::string stem_word(const std::string& p) { return p == "H0" ? "H0" : p; }
 
 }  // namespace
 
-std::vector<Fig> stage_figures(const json& results, const SearchOutcome& out, const std::vector<Row>& rows, const Marks& mk,
+std::vector<Fig> stage_figures(const Results& results, const std::vector<Row>& rows, const Marks& mk,
                                std::vector<std::string>* notes) {
   std::vector<Fig> figs;
-  const std::vector<StageOutcome>& stages = out.stages;
+  const std::vector<StageOutcome>& stages = results.outcome.stages;
   if (stages.empty()) {
     notes->push_back("Stage figures: omitted, the results have no stages.");
     return figs;
   }
-  const bool staged = results.contains("search") && results.at("search").value("method", std::string()) == "staged";
+  const bool staged = results.study.method == Method::staged;
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const StageOutcome& st = stages[si];
     const std::vector<std::size_t>& members = st.members;
@@ -221,7 +221,7 @@ std::vector<Fig> stage_figures(const json& results, const SearchOutcome& out, co
                          (is_length(p) ? " m" : "");
           if (!fixed.empty()) sub1 += "; fixed " + fixed;
         }
-        f.subtitles = {sub1, model_line(results)};
+        f.subtitles = {sub1, model_line(results.model)};
         std::ostringstream b;
         b << "set xlabel " << gq(param_label(v.x)) << "\n";
         if (which == 0) b << "set ylabel \"A_w, workspace area [m·rad]\"\nset format y " << tic_format(awbox.y0, awbox.y1) << "\n";

@@ -1,13 +1,15 @@
 // Loading a problem file (docs/PROBLEM-FORMAT.md): the document is read and parsed once, and
 // the problem and its study (the "search", "objectives", "constraints", "selection" and
-// "reference" sections) are read from that one parse. No JSON in these declarations: the
-// document's JSON forms are in io/problem.hpp.
+// "reference" sections) are read from that one parse. Loading a results file
+// (docs/RESULTS-FORMAT.md) into Results. No JSON in these declarations: the documents'
+// JSON forms are in io/problem.hpp and io/results.hpp.
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "springopt/problem.hpp"
+#include "springopt/results.hpp"
 #include "springopt/search.hpp"
 
 namespace springopt {
@@ -32,5 +34,27 @@ LoadedStudy load_study(const std::string& file);
 /// problem's "search", "objectives", "constraints", "selection" and "reference" sections:
 /// InputError naming p.file, the JSON path, the value and the rule.
 SearchSpec parse_search(const Problem& p);
+
+/// How a reader obtains the problem of a results file.
+struct ResultsReadOptions {
+  /// Load this problem file instead of the recorded document (InputError if it fails:
+  /// the user named it); a note says when it differs from the record.
+  std::optional<std::string> problem_file;
+  /// Resolve the recorded document's catalogues against the recorded absolute folder
+  /// (/problem/folder, as merge does: the parts come from one machine) instead of the
+  /// folder of /problem/file from the current directory (report and check: a results file
+  /// travels with its checkout).
+  bool recorded_folder = false;
+  /// When the problem cannot be re-created: true gives Results::problem = nullopt with a
+  /// note; false throws the InputError.
+  bool problem_optional = false;
+  /// false: do not re-create the problem (Results::problem stays nullopt and the study is
+  /// the recorded one), for a caller that checks the record first (merge).
+  bool recreate_problem = true;
+};
+
+/// Reads a results file: its format and version, validate_results, check_compact_rows,
+/// then results_from_json. InputError "FILE: PATH: value V: RULE" on the first problem.
+Results load_results(const std::string& file, const ResultsReadOptions& o = {});
 
 }  // namespace springopt

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "springopt/io/load.hpp"  // ResultsReadOptions, load_results
 #include "springopt/results.hpp"
 
 namespace springopt {
@@ -23,24 +24,6 @@ nlohmann::json to_json(const Results& r);
 
 nlohmann::json to_json(const InputDigest& d);
 
-/// How a reader obtains the problem of a results file.
-struct ResultsReadOptions {
-  /// Load this problem file instead of the recorded document (InputError if it fails:
-  /// the user named it); a note says when it differs from the record.
-  std::optional<std::string> problem_file;
-  /// Resolve the recorded document's catalogues against the recorded absolute folder
-  /// (/problem/folder, as merge does: the parts come from one machine) instead of the
-  /// folder of /problem/file from the current directory (report and check: a results file
-  /// travels with its checkout).
-  bool recorded_folder = false;
-  /// When the problem cannot be re-created: true gives Results::problem = nullopt with a
-  /// note; false throws the InputError.
-  bool problem_optional = false;
-  /// false: do not re-create the problem (Results::problem stays nullopt and the study is
-  /// the recorded one), for a caller that checks the record first (merge).
-  bool recreate_problem = true;
-};
-
 /// The problem of `r` (read with recreate_problem = false) re-created from its record as
 /// `o` says, into r->problem, r->problem_source, r->problem_notes and r->study (parsed
 /// from the problem, keeping the recorded space source). InputError unless
@@ -52,10 +35,6 @@ void recreate_problem(const ResultsReadOptions& o, Results* r);
 /// set, selection, runner-up, reference, NLopt and NSGA-II records as written, and the
 /// problem re-created from the recorded document. `file` names it in messages.
 Results results_from_json(const nlohmann::json& j, const std::string& file, const ResultsReadOptions& o = {});
-
-/// Reads a results file: its format and version, validate_results, check_compact_rows,
-/// then results_from_json. InputError "FILE: PATH: value V: RULE" on the first problem.
-Results load_results(const std::string& file, const ResultsReadOptions& o = {});
 
 /// Reads and checks a results file's document without re-creating its problem (format,
 /// version, validate_results, check_compact_rows).

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "springopt/io/catalogue.hpp"
+#include "springopt/io/datasheet.hpp"
 #include "springopt/io/enums.hpp"
 #include "springopt/io/evaluation.hpp"
 #include "springopt/io/expect.hpp"
