@@ -18,8 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "springopt/io/json_util.hpp"
-#include "springopt/io/load.hpp"
-#include "springopt/io/run_times.hpp"
+#include "springopt/io/documents.hpp"
 #include "springopt/report.hpp"
 
 namespace springopt {

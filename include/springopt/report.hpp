@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "springopt/design_maps.hpp"
-#include "springopt/io/run_times.hpp"
 #include "springopt/results.hpp"
+#include "springopt/run_times.hpp"
 #include "springopt/search.hpp"
 
 namespace springopt {

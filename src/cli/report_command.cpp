@@ -15,8 +15,7 @@
 #include "progress.hpp"
 #include "springopt/design_maps.hpp"
 #include "springopt/input_error.hpp"
-#include "springopt/io/load.hpp"
-#include "springopt/io/run_times.hpp"
+#include "springopt/io/documents.hpp"
 #include "springopt/output_file.hpp"
 #include "springopt/report.hpp"
 

@@ -1,6 +1,6 @@
 // The run record beside a results file (run_record.hpp, docs/RESULTS-FORMAT.md).
 #include "springopt/io/run_record.hpp"
-#include "springopt/io/run_times.hpp"
+#include "springopt/io/documents.hpp"
 
 #include <algorithm>
 #include <cmath>

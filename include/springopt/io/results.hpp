@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "springopt/io/load.hpp"  // ResultsReadOptions, load_results
+#include "springopt/io/documents.hpp"  // ResultsReadOptions, load_results, recreate_problem
 #include "springopt/results.hpp"
 
 namespace springopt {
@@ -23,12 +23,6 @@ namespace springopt {
 nlohmann::json to_json(const Results& r);
 
 nlohmann::json to_json(const InputDigest& d);
-
-/// The problem of `r` (read with recreate_problem = false) re-created from its record as
-/// `o` says, into r->problem, r->problem_source, r->problem_notes and r->study (parsed
-/// from the problem, keeping the recorded space source). InputError unless
-/// o.problem_optional.
-void recreate_problem(const ResultsReadOptions& o, Results* r);
 
 /// The Results of a validated results document (validate_results): every design as
 /// written (a compact row as evaluation_from_json reads it), the stages, front, optimal
