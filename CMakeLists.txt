@@ -196,6 +196,11 @@ if(SPRINGOPT_BUILD_TESTS)
                    -DCXX=${CMAKE_CXX_COMPILER} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/layers_check
                    "-DEIGEN=$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,|>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_layers.cmake)
+  # The report runs no model (docs/ARCHITECTURE.md, "The report"): no model function among
+  # the symbols its library refers to.
+  add_test(NAME Layers.ReportRunsNoModel
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:springopt_report>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_report_model.cmake)
   include(GoogleTest)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
   foreach(src ${test_sources})
