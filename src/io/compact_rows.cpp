@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "springopt/datasheet.hpp"
+#include "springopt/io/datasheet.hpp"
 #include "springopt/figures.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/reasons.hpp"
