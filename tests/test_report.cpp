@@ -170,6 +170,13 @@ TEST_F(Report, WritesEveryFigureAndAnHtmlPageThatReferencesThem) {
                         "Margins of the selected design", "stage 1: n x material", "stage 2: R x r", "Timings",
                         "springopt " SPRINGOPT_VERSION, "Manufacturability checks", "dx_form=paper"})
     EXPECT_NE(html.find(s), std::string::npos) << s;
+  // Each constraint as the results file states it: a figure and its limit, or a maker's check
+  // named with where it comes from (the report once printed "? ? NaN" for a check).
+  ASSERT_FALSE(results.at("constraints").empty());
+  for (const json& c : results.at("constraints"))
+    if (c.contains("check"))
+      EXPECT_NE(html.find("check " + c.at("check").get<std::string>() + " passes"), std::string::npos) << c.dump();
+  EXPECT_EQ(html.find("NaN"), std::string::npos);
   const bool checks = std::count(stems.begin(), stems.end(), "checks") > 0;
   EXPECT_EQ(html.find("carry no manufacturability checks") == std::string::npos, checks);
   EXPECT_EQ(html.find("Checks of the selected design") != std::string::npos, checks);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -119,4 +120,27 @@ TEST(Markup, HtmlEscapesAmpersandAnglesAndQuoteAndKeepsTheRest) {
 TEST(Markup, XmlAlsoEscapesTheApostropheAndBlanksTheControlCharactersXmlForbids) {
   EXPECT_EQ(springopt::escape_markup("<a href='x'>&\x01\t\n\r\x1f</a>", springopt::Markup::xml),
             "&lt;a href=&apos;x&apos;&gt;&amp; \t\n\r &lt;/a&gt;");
+}
+
+// A stock list's front: each member's part id and the vendor's price with its currency come
+// after the material; a member without a price shows a dash. A series (no part) has neither
+// column: the first test's row "#3: OD, ID, d, n_t" follows the material directly.
+TEST(ReportTables, FrontTableOfAStockListShowsEachPartAndItsPrice) {
+  Results r = results();
+  auto vendor = [](std::optional<double> price) {
+    auto v = std::make_shared<VendorData>();
+    v->price = price;
+    v->currency = "EUR";
+    return v;
+  };
+  const char* ids[] = {"LC-010", "LC-011", "LC-030 <B>", "LC-020"};
+  for (std::size_t i = 0; i < 4; ++i) {
+    r.outcome.evaluations[i].design.part = ids[i];
+    r.outcome.evaluations[i].design.vendor = vendor(i == 0 ? std::nullopt : std::optional<double>(1.5 + i));
+  }
+  const std::string t = report_html::front_table(r, front(), sheets());
+  EXPECT_NE(t.find("<th>material</th><th>part</th><th>price</th><th>OD mm</th>"), std::string::npos);
+  EXPECT_NE(t.find("<td>LC-020</td><td>4.5 EUR</td><td>44</td>"), std::string::npos);           // #3
+  EXPECT_NE(t.find("<td>LC-030 &lt;B&gt;</td><td>3.5 EUR</td><td>43</td>"), std::string::npos);  // #2, escaped
+  EXPECT_NE(t.find("<td>LC-010</td><td>—</td><td>41</td>"), std::string::npos);                 // #0, no price
 }

@@ -31,8 +31,11 @@ std::string front_table(const Results& r, const FrontSummary& front, const std::
       return std::isnan(y) ? !std::isnan(x) : (o.maximise ? x > y : x < y);
     });
   }
-  std::vector<std::string> head = {"#", "mark", "n", "material", "OD mm", "ID mm", "d mm", "n_t", "L0 mm", "L_c mm",
-                                   "rate N/mm", "mass g", "τ_k/τ_zul"};
+  // A stock list's members are parts: their id and the vendor's price come after the material.
+  const bool parts = std::any_of(members.begin(), members.end(), [&](std::size_t i) { return !evs[i].design.part.empty(); });
+  std::vector<std::string> head = {"#", "mark", "n", "material"};
+  if (parts) head.insert(head.end(), {"part", "price"});
+  head.insert(head.end(), {"OD mm", "ID mm", "d mm", "n_t", "L0 mm", "L_c mm", "rate N/mm", "mass g", "τ_k/τ_zul"});
   for (const Objective& o : obj) head.push_back(o.figure + (o.maximise ? " (max)" : " (min)"));
   std::vector<std::vector<std::string>> body;
   for (std::size_t k = 0; k < members.size() && k < limit; ++k) {
@@ -45,6 +48,11 @@ std::string front_table(const Results& r, const FrontSummary& front, const std::
     add(front.knee == i, "knee");
     add(front.compromise == i, "compromise");
     std::vector<std::string> row = {std::to_string(i), mark, cell(e.design.n, 6), cell(e.design.material, 6)};
+    if (parts) {
+      const VendorData* v = e.design.vendor.get();
+      row.push_back(e.design.part.empty() ? "—" : e.design.part);
+      row.push_back(v && v->price ? cell(*v->price, 6) + (v->currency.empty() ? "" : " " + v->currency) : "—");
+    }
     const Datasheet none;
     const Datasheet& ds = i < sheets.size() && sheets[i] ? *sheets[i] : none;
     for (double v : {ds.OD_mm, ds.ID_mm, ds.d_mm, ds.n_total, ds.L0_mm, ds.Lc_mm, ds.rate_N_per_mm, ds.mass_g, ds.stress_utilisation})

@@ -67,7 +67,8 @@ std::string tie_text(const TieRule& tie) {
 // maker's check has no figure, operator or value there, so it reads "? ? NaN" (as the report
 // has always shown it).
 std::string constraint_text(const FigureConstraint& c) {
-  if (!c.check.empty()) return "? ? " + fmt(kNaN);
+  if (!c.check.empty())  // a maker's check that must pass (docs/MANUFACTURABILITY.md)
+    return "check " + c.check + " passes (" + (c.is_default ? "a default constraint, " : "") + c.source + ")";
   return c.figure + (c.at_least ? " >= " : " <= ") + fmt(c.value);
 }
 
