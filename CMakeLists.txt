@@ -177,7 +177,8 @@ if(SPRINGOPT_BUILD_TESTS)
       ":FastPath.SmallProductGivesTheSameFrontAndOptimalSet"
       ":Shard.GnuParallelShardsMergeToTheOneProcessResult"
       ":Cli/Golden.OutputIsTheSnapshotOfMain/report_zhang2020"
-      ":Hostile.*")
+      ":Hostile.*"
+      ":ResultsStream/ShippedEnumeration.*/zhang2020_full_json:ResultsStream/ShippedEnumeration.*/zhang2020_tradeoff3_json")
   string(REPLACE ";" "" SPRINGOPT_SLOW_TESTS "${SPRINGOPT_SLOW_TESTS}")
   # The CI guard of the paper's study (docs/CI.md): springopt check over the expect block
   # of problems/zhang2020-guard.json; exit 1 (a failing expectation) fails the suite.

@@ -1,6 +1,9 @@
 #include "springopt/digest.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cstring>
+#include <stdexcept>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -43,26 +46,46 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
 
 }  // namespace
 
-std::string sha256_hex(const std::string& bytes) {
-  std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                    0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+void Sha256::update(std::string_view bytes) {
+  if (done_) throw std::logic_error("Sha256::update after hex()");
   const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
-  std::size_t full = bytes.size() / 64;
-  for (std::size_t i = 0; i < full; ++i) compress(h, p + 64 * i);
+  std::size_t n = bytes.size();
+  length_ += n;
+  if (filled_ > 0) {  // complete the pending block first
+    const std::size_t take = std::min(n, 64 - filled_);
+    std::memcpy(block_ + filled_, p, take);
+    filled_ += take, p += take, n -= take;
+    if (filled_ < 64) return;
+    compress(h_, block_);
+    filled_ = 0;
+  }
+  for (; n >= 64; p += 64, n -= 64) compress(h_, p);
+  std::memcpy(block_, p, n);
+  filled_ = n;
+}
+
+std::string Sha256::hex() {
+  if (done_) throw std::logic_error("Sha256::hex called twice");
+  done_ = true;
   // Padding: 0x80, zeros, then the length in bits, big-endian, to a multiple of 64 bytes.
   unsigned char tail[128] = {0};
-  const std::size_t rest = bytes.size() - 64 * full;
-  for (std::size_t i = 0; i < rest; ++i) tail[i] = p[64 * full + i];
-  tail[rest] = 0x80;
-  const std::size_t tail_len = rest + 9 <= 64 ? 64 : 128;
-  const std::uint64_t bits = static_cast<std::uint64_t>(bytes.size()) * 8;
+  std::memcpy(tail, block_, filled_);
+  tail[filled_] = 0x80;
+  const std::size_t tail_len = filled_ + 9 <= 64 ? 64 : 128;
+  const std::uint64_t bits = length_ * 8;
   for (int i = 0; i < 8; ++i) tail[tail_len - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
-  for (std::size_t off = 0; off < tail_len; off += 64) compress(h, tail + off);
+  for (std::size_t off = 0; off < tail_len; off += 64) compress(h_, tail + off);
   static const char* hex = "0123456789abcdef";
   std::string out;
-  for (std::uint32_t v : h)
+  for (std::uint32_t v : h_)
     for (int s = 28; s >= 0; s -= 4) out += hex[(v >> s) & 0xf];
   return out;
+}
+
+std::string sha256_hex(const std::string& bytes) {
+  Sha256 h;
+  h.update(bytes);
+  return h.hex();
 }
 
 std::string sha256_file(const std::string& file) {

@@ -78,7 +78,7 @@ fs::path folder_of(const fs::path& target) {
 int create_new(const fs::path& tmp) { return ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666); }
 
 // Writes everything; returns 0 or the errno of the failure.
-int write_all(int fd, const std::string& text) {
+int write_all(int fd, std::string_view text) {
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
@@ -169,6 +169,10 @@ void check_output_folder(const std::string& dir_name, const std::string& what) {
 }
 
 void write_file_atomically(const std::string& file, const std::string& text) {
+  write_file_atomically_streamed(file, [&](const TextSink& put) { put(text); });
+}
+
+void write_file_atomically_streamed(const std::string& file, const std::function<void(const TextSink&)>& produce) {
   check_target_name(file, "--out");
   const fs::path target(file);
   const fs::path dir = folder_of(target);
@@ -186,7 +190,32 @@ void write_file_atomically(const std::string& file, const std::string& text) {
     untrack();
     throw InputError(file + ": cannot write the output file in " + dir.string() + ": " + std::strerror(err));
   }
-  int err = write_all(fd, text);
+  int err = 0;
+  // Pieces are gathered into blocks of kBlock bytes (fewer system calls); a piece at least
+  // that large goes straight through.
+  constexpr std::size_t kBlock = 1u << 18;
+  std::string block;
+  const auto flush = [&] {
+    if (!err && !block.empty()) err = write_all(fd, block);
+    block.clear();
+  };
+  try {
+    produce([&](std::string_view piece) {
+      if (err) return;
+      if (block.size() + piece.size() > kBlock) flush();
+      if (piece.size() >= kBlock) {
+        err = write_all(fd, piece);
+      } else {
+        block.append(piece.data(), piece.size());
+      }
+    });
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    untrack();
+    throw;
+  }
+  flush();
   if (!err && ::fsync(fd) != 0) err = errno;
   if (::close(fd) != 0 && !err) err = errno;
   if (!err && ::rename(tmp.c_str(), target.c_str()) != 0) err = errno;

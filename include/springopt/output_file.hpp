@@ -10,7 +10,9 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <string_view>
 
 namespace springopt {
 
@@ -29,6 +31,16 @@ void check_output_folder(const std::string& dir, const std::string& what = "--ou
 /// Writes `text` to `file` atomically (see above). Throws InputError naming the file and
 /// the system's reason (errno) if the folder cannot be written or the disk is full.
 void write_file_atomically(const std::string& file, const std::string& text);
+
+/// Where a text written piece by piece goes: called with each piece, in order.
+using TextSink = std::function<void(std::string_view)>;
+
+/// As write_file_atomically(file, text) for a text that `produce` writes piece by piece to
+/// the sink it is given, so that the whole text is never held in memory (the results of a
+/// large run, io/results.hpp). The target is replaced only once `produce` has returned and
+/// every byte is on disk; if `produce` throws, the temporary is removed, the target is
+/// unchanged and the exception propagates. InputError as above on a write failure.
+void write_file_atomically_streamed(const std::string& file, const std::function<void(const TextSink&)>& produce);
 
 /// The temporary's path for `target` in this process (file form, or folder form when
 /// `folder`).

@@ -195,12 +195,13 @@ int run_optimise(int argc, char** argv) {
     ro.shard_count = static_cast<int>(*n);
   }
   const Results r = run_study(p, spec, ro);
-  const std::string text = to_json(r).dump(1) + "\n";
-  emit(a, text);
   if (auto file = a.value("out")) {  // threads and timings go beside the result (run_record.hpp)
+    const ResultsSha256 text{write_results_file(r, *file)};  // streamed: the text is never held whole
     const nlohmann::json run = optimise_run_record(r.outcome, ro, text);
     write_file_atomically(run_record_file(*file), run.dump(1) + "\n");
     std::fputs(summary(r, r.outcome.wall_s).c_str(), stdout);
+  } else {
+    write_results(r, [](std::string_view piece) { std::fwrite(piece.data(), 1, piece.size(), stdout); });
   }
   return 0;
 }
@@ -217,8 +218,7 @@ int run_merge(int argc, char** argv) {
   ro.recreate_problem = false;  // merge checks the record first, then re-creates it once
   for (const std::string& f : a.positional) parts.push_back(load_results(f, ro));
   const Results r = merge(std::move(parts));
-  const std::string text = to_json(r).dump(1) + "\n";
-  emit(a, text);
+  const ResultsSha256 text{write_results_file(r, *a.value("out"))};  // streamed
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const nlohmann::json run = merge_run_record(a.positional, wall, text);
   write_file_atomically(run_record_file(*a.value("out")), run.dump(1) + "\n");

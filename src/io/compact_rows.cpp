@@ -77,23 +77,25 @@ json compact_row(const SearchSpec& s, const Evaluation& e) {
   return r;
 }
 
+json design_row(const Problem& p, const SearchSpec& s, const SearchOutcome& out, std::size_t i, bool full) {
+  const Evaluation& e = out.evaluations[i];
+  json d = full ? to_json(e) : compact_row(s, e);
+  d.erase("timing_s");  // run metadata: in the run record (run_record.hpp), not the result
+  d["id"] = i;
+  d["admissible"] = static_cast<bool>(out.admissible[i]);
+  d["reasons"] = to_json(design_reasons(s, out, i));
+  if (full) {
+    d["datasheet"] = to_json(datasheet(p, e));
+    d["advisories"] = to_json(advisories(s, e));
+  }
+  d["pareto_rank"] = out.pareto_rank[i];
+  d["crowding"] = std::isnan(out.crowding[i]) ? json() : std::isinf(out.crowding[i]) ? json("inf") : json(out.crowding[i]);
+  return d;
+}
+
 json design_rows(const Problem& p, const SearchSpec& s, const SearchOutcome& out, const std::vector<bool>& full) {
   json designs = json::array();
-  for (std::size_t i = 0; i < out.evaluations.size(); ++i) {
-    const Evaluation& e = out.evaluations[i];
-    json d = full[i] ? to_json(e) : compact_row(s, e);
-    d.erase("timing_s");  // run metadata: in the run record (run_record.hpp), not the result
-    d["id"] = i;
-    d["admissible"] = static_cast<bool>(out.admissible[i]);
-    d["reasons"] = to_json(design_reasons(s, out, i));
-    if (full[i]) {
-      d["datasheet"] = to_json(datasheet(p, e));
-      d["advisories"] = to_json(advisories(s, e));
-    }
-    d["pareto_rank"] = out.pareto_rank[i];
-    d["crowding"] = std::isnan(out.crowding[i]) ? json() : std::isinf(out.crowding[i]) ? json("inf") : json(out.crowding[i]);
-    designs.push_back(std::move(d));
-  }
+  for (std::size_t i = 0; i < out.evaluations.size(); ++i) designs.push_back(design_row(p, s, out, i, full[i]));
   return designs;
 }
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "springopt/digest.hpp"
 #include "springopt/front_selection.hpp"
 #include "springopt/io/compact_rows.hpp"
 #include "springopt/io/json_util.hpp"
@@ -99,9 +100,11 @@ json to_json(const InputDigest& d) {
   return {{"role", d.role}, {"file", d.file}, {"sha256", d.sha256}, {"digest_of", d.digest_of}};
 }
 
-json to_json(const Results& r) {
+namespace {
+
+// The whole document but its "designs", and which of those rows are written in full.
+json results_head(const Results& r, std::vector<bool>* row_full) {
   if (!r.problem) throw std::invalid_argument("to_json(Results): the results hold no problem (" + r.problem_source + ")");
-  const Problem& p = *r.problem;
   const SearchSpec& s = r.study;
   const SearchOutcome& out = r.outcome;
   json j;
@@ -177,12 +180,91 @@ json to_json(const Results& r) {
   const std::size_t n = out.evaluations.size();
   const std::vector<bool> full = r.full_detail ? std::vector<bool>(n, true) : full_detail_ids(j, n);
   require_detail(r, j, full);
-  std::vector<bool> row_full = full;
-  for (std::size_t i = 0; i < r.compact.size() && i < n; ++i) row_full[i] = row_full[i] && !r.compact[i];
-  json designs = design_rows(p, s, out, row_full);
+  *row_full = full;
+  for (std::size_t i = 0; i < r.compact.size() && i < n; ++i) (*row_full)[i] = (*row_full)[i] && !r.compact[i];
   j["reasons_summary"] = reasons_summary(s, out);
-  j["designs"] = std::move(designs);
   return j;
+}
+
+// nlohmann's dump(1) of `v` as it appears `depth` levels deep in a document dumped with
+// indent 1: every line after the first indented by `depth` more spaces. (A dumped string
+// escapes its line breaks, so every '\n' of the text is a line break of the layout.)
+void append_nested(const json& v, int depth, std::string* text) {
+  const std::string d = v.dump(1);
+  for (char c : d) {
+    text->push_back(c);
+    if (c == '\n') text->append(static_cast<std::size_t>(depth), ' ');
+  }
+}
+
+}  // namespace
+
+json to_json(const Results& r) {
+  std::vector<bool> row_full;
+  json j = results_head(r, &row_full);
+  j["designs"] = design_rows(*r.problem, r.study, r.outcome, row_full);
+  return j;
+}
+
+// The layout of dump(1) (an object's keys in nlohmann's sorted order, one space of indent a
+// level), with "designs" made, written and dropped one row at a time.
+void write_results(const Results& r, const TextSink& put) {
+  std::vector<bool> row_full;
+  const json head = results_head(r, &row_full);  // every check (require_detail) before the first byte
+  const SearchOutcome& out = r.outcome;
+  std::string piece = "{\n";
+  bool first = true;
+  const auto key = [&](const std::string& k) {
+    if (!first) piece += ",\n";
+    first = false;
+    piece += ' ';
+    piece += json(k).dump();
+    piece += ": ";
+  };
+  const auto designs = [&] {
+    key("designs");
+    if (out.evaluations.empty()) {
+      piece += "[]";
+      return;
+    }
+    piece += "[\n";
+    for (std::size_t i = 0; i < out.evaluations.size(); ++i) {
+      if (i > 0) piece += ",\n";
+      piece += "  ";
+      append_nested(design_row(*r.problem, r.study, out, i, row_full[i]), 2, &piece);
+      put(piece);
+      piece.clear();
+    }
+    piece += "\n ]";
+  };
+  const std::string designs_key = "designs";
+  bool designs_done = false;
+  for (auto it = head.begin(); it != head.end(); ++it) {
+    if (!designs_done && designs_key < it.key()) {
+      designs();
+      designs_done = true;
+    }
+    key(it.key());
+    append_nested(it.value(), 1, &piece);
+  }
+  if (!designs_done) designs();
+  piece += "\n}\n";
+  put(piece);
+}
+
+void write_results(const Results& r, std::ostream& os) {
+  write_results(r, [&](std::string_view piece) { os.write(piece.data(), static_cast<std::streamsize>(piece.size())); });
+}
+
+std::string write_results_file(const Results& r, const std::string& file) {
+  Sha256 digest;
+  write_file_atomically_streamed(file, [&](const TextSink& put) {
+    write_results(r, [&](std::string_view piece) {
+      digest.update(piece);
+      put(piece);
+    });
+  });
+  return digest.hex();
 }
 
 }  // namespace springopt

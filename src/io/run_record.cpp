@@ -54,12 +54,16 @@ std::optional<json> read_record(const std::string& file) {
 std::string run_record_file(const std::string& results_file) { return results_file + ".run"; }
 
 json optimise_run_record(const SearchOutcome& out, const RunOptions& o, const std::string& results_text) {
+  return optimise_run_record(out, o, ResultsSha256{sha256_hex(results_text)});
+}
+
+json optimise_run_record(const SearchOutcome& out, const RunOptions& o, const ResultsSha256& results) {
   std::vector<double> times;
   for (const Evaluation& e : out.evaluations) times.push_back(e.timing_s);
   return {{"format", kRunRecordFormat},
           {"command", "optimise"},
           {"springopt_version", SPRINGOPT_VERSION},
-          {"results_sha256", sha256_hex(results_text)},
+          {"results_sha256", results.hex},
           {"threads", out.threads},
           {"shard", {{"index", o.shard_index}, {"count", o.shard_count}}},
           {"timing", timing(out.wall_s, times)},
@@ -67,6 +71,10 @@ json optimise_run_record(const SearchOutcome& out, const RunOptions& o, const st
 }
 
 json merge_run_record(const std::vector<std::string>& files, double wall_s, const std::string& results_text) {
+  return merge_run_record(files, wall_s, ResultsSha256{sha256_hex(results_text)});
+}
+
+json merge_run_record(const std::vector<std::string>& files, double wall_s, const ResultsSha256& results) {
   json parts = json::array();
   for (const std::string& f : files) {
     const std::optional<json> r = read_record(run_record_file(f));
@@ -77,7 +85,7 @@ json merge_run_record(const std::vector<std::string>& files, double wall_s, cons
   return {{"format", kRunRecordFormat},
           {"command", "merge"},
           {"springopt_version", SPRINGOPT_VERSION},
-          {"results_sha256", sha256_hex(results_text)},
+          {"results_sha256", results.hex},
           {"merged_from", files},
           {"parts", parts},
           {"timing", {{"wall_s", wall_s}}}};

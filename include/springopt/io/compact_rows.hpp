@@ -30,6 +30,11 @@ std::vector<bool> full_detail_ids(const nlohmann::json& j, std::size_t n);
 /// which results_json adds as for a full row).
 nlohmann::json compact_row(const SearchSpec& s, const Evaluation& e);
 
+/// Row i of the "designs" array of a results file, in full detail when `full`, else
+/// compact; with id, admissible, reasons, pareto_rank and crowding (a full row: also
+/// datasheet and advisories). The streamed writer (write_results) makes one at a time.
+nlohmann::json design_row(const Problem& p, const SearchSpec& s, const SearchOutcome& out, std::size_t i, bool full);
+
 /// The "designs" array of a results file: row i in full detail when full[i], else compact;
 /// each with id, admissible, reasons, pareto_rank and crowding (full rows: also datasheet
 /// and advisories).

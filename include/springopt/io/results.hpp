@@ -4,12 +4,14 @@
 // document (tests/test_io_roundtrip.cpp).
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "springopt/output_file.hpp"
 #include "springopt/results.hpp"
 
 namespace springopt {
@@ -22,6 +24,20 @@ namespace springopt {
 nlohmann::json to_json(const Results& r);
 
 nlohmann::json to_json(const InputDigest& d);
+
+/// The text of the results file of `r`: exactly to_json(r).dump(1) followed by a newline
+/// (tests/test_results_stream.cpp), written to `put` piece by piece. Only the document
+/// without its "designs" and one design row at a time are ever held (not the whole tree,
+/// not the whole text), so the memory it needs does not grow with the designs beyond the
+/// Results themselves (docs/PERFORMANCE.md, "Memory"). Throws what to_json(r) throws, and
+/// before the first piece.
+void write_results(const Results& r, const TextSink& put);
+void write_results(const Results& r, std::ostream& os);
+
+/// write_results into `file`, atomically (write_file_atomically_streamed, output_file.hpp:
+/// never a partial file). Returns the SHA-256 (hex) of the bytes written, for the run
+/// record (run_record.hpp).
+std::string write_results_file(const Results& r, const std::string& file);
 
 /// How a reader obtains the problem of a results file.
 struct ResultsReadOptions {
