@@ -144,6 +144,21 @@ target_compile_options(springopt_report PRIVATE -Wall -Wextra -Wpedantic)
 # The command-line tool.
 add_executable(springopt src/cli/main.cpp src/cli/help.cpp src/cli/progress.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
 target_link_libraries(springopt PRIVATE springopt_report springopt_lib fmt::fmt)
+# Loading the shared libpagmo costs every process about 32 MB before main (its static
+# initialisers build the CEC 2013/2014 benchmark tables; docs/PERFORMANCE.md, "Memory"). The
+# program links pagmo's static archive instead when there is one (libpagmo-dev ships it):
+# only the objects NSGA-II uses come in, and --as-needed drops the shared library that
+# springopt_lib names. The library, the tests and the Python module keep the shared one
+# (the archive is not position-independent).
+option(SPRINGOPT_STATIC_PAGMO "Link the springopt program with libpagmo.a when it exists" ON)
+if(SPRINGOPT_STATIC_PAGMO)
+  find_library(SPRINGOPT_PAGMO_ARCHIVE NAMES libpagmo.a)
+  find_library(SPRINGOPT_TBB_LIBRARY NAMES tbb)  # pagmo's private dependency
+  if(SPRINGOPT_PAGMO_ARCHIVE AND SPRINGOPT_TBB_LIBRARY)
+    target_link_libraries(springopt PRIVATE ${SPRINGOPT_PAGMO_ARCHIVE} Boost::serialization ${SPRINGOPT_TBB_LIBRARY} Threads::Threads)
+    target_link_options(springopt PRIVATE -Wl,--as-needed)
+  endif()
+endif()
 target_compile_options(springopt PRIVATE -Wall -Wextra -Wpedantic)
 
 if(SPRINGOPT_BUILD_TESTS)
