@@ -63,6 +63,7 @@ std::vector<CheckResult> spring_checks(const Spring& s, int material_id, const M
   using Status = CheckResult::Status;
   const double d = 2.0 * s.r, D = 2.0 * s.R, w = D / d, L0 = s.H0, n = s.n;
   std::vector<CheckResult> out;
+  out.reserve(check_names().size());  // one of each: no doubling of the vector (a run keeps every design's checks)
   auto add = [&](const char* name, double value, double limit, const char* unit, const char* rel,
                  std::string basis, bool advisory = false) -> CheckResult& {
     CheckResult c;
