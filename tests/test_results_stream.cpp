@@ -1,4 +1,4 @@
-// The streamed results writer (write_results, write_results_file; io/results.hpp) against
+// The streamed results writer (write_results, write_results_file; io/documents.hpp) against
 // the document writer it replaces in the CLI: the text must be to_json(r).dump(1) + "\n"
 // byte for byte, and the digest it returns the SHA-256 of the file's bytes.
 #include <cctype>
@@ -79,7 +79,7 @@ TEST(ResultsStream, TheFileHoldsTheTextAndTheDigestIsTheFilesSha256) {
   const Results r = coarse_run("zhang2020.json", false);
   testing::TempDir dir;
   const std::string f = dir.path() + "/r.json";
-  const std::string digest = write_results_file(r, f);
+  const std::string digest = write_results_file(r, f).hex;
   const std::string bytes = file_bytes(f);
   EXPECT_EQ(bytes, to_json(r).dump(1) + "\n");
   EXPECT_EQ(digest, sha256_hex(bytes));

@@ -1,6 +1,7 @@
 // to_json(Results): the results document (docs/RESULTS-FORMAT.md).
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 
 #include "springopt/digest.hpp"
 #include "springopt/front_selection.hpp"
@@ -256,7 +257,7 @@ void write_results(const Results& r, std::ostream& os) {
   write_results(r, [&](std::string_view piece) { os.write(piece.data(), static_cast<std::streamsize>(piece.size())); });
 }
 
-std::string write_results_file(const Results& r, const std::string& file) {
+ResultsSha256 write_results_file(const Results& r, const std::string& file) {
   Sha256 digest;
   write_file_atomically_streamed(file, [&](const TextSink& put) {
     write_results(r, [&](std::string_view piece) {
@@ -264,7 +265,7 @@ std::string write_results_file(const Results& r, const std::string& file) {
       put(piece);
     });
   });
-  return digest.hex();
+  return {digest.hex()};
 }
 
 }  // namespace springopt
