@@ -8,10 +8,7 @@
 #   -DEIGEN=<Eigen include dirs, '|'-separated> -DOUT=<scratch dir> -P tests/check_layers.cmake
 # A ratchet: files that still include nlohmann/json and are being moved (issue 9). A file
 # listed here that no longer includes it fails the test too, so the list only shrinks.
-set(still_to_move
-    include/springopt/datasheet.hpp include/springopt/report.hpp src/datasheet.cpp
-    src/report/format.hpp src/report/front_table.hpp src/cli/report_command.cpp
-    src/report/page.cpp src/report/rows.cpp)
+set(still_to_move)  # empty: every file has moved (the report and the data sheet were the last)
 set(bad "")
 set(moved "")
 file(GLOB_RECURSE files ${SRC}/include/*.hpp ${SRC}/src/*.cpp ${SRC}/src/*.hpp ${SRC}/python/*.cpp ${SRC}/python/*.hpp)

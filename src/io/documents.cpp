@@ -2,7 +2,7 @@
 // results file, the run records and what `check` reads.
 #include "springopt/io/documents.hpp"
 
-#include "springopt/datasheet.hpp"
+#include "springopt/io/datasheet.hpp"
 #include "springopt/io/evaluation.hpp"
 #include "springopt/io/expect.hpp"
 #include "springopt/io/json_util.hpp"

@@ -15,6 +15,7 @@
 #include "springopt/output_file.hpp"  // TextSink
 #include "springopt/problem.hpp"
 #include "springopt/results.hpp"
+#include "springopt/run_times.hpp"
 #include "springopt/search.hpp"
 #include "springopt/workspace.hpp"
 
@@ -91,6 +92,13 @@ std::string run_record_file(const std::string& results_file);
 /// The run record of an `optimise` run (io/run_record.hpp), for the results text it goes
 /// with, as written beside RESULTS.json (indent 1).
 std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions& o, const std::string& results_text);
+
+/// The run figures of `r` read back from its file r.file (run_times.hpp): those of the run
+/// record beside it when one matches the file (matching_run_record), else, for a
+/// springopt-results/1 file, its own /timing and /search/threads; every figure neither
+/// gives stays unknown. (A record's timing replaces the file's; a record without threads
+/// keeps the file's.) Defined in src/io/run_record.cpp.
+RunTimes run_times(const Results& r);
 
 /// The run record of a `merge` of `files` (indent 1).
 std::string merge_run_record_text(const std::vector<std::string>& files, double wall_s, const std::string& results_text);
