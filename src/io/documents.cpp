@@ -45,6 +45,14 @@ std::string merge_run_record_text(const std::vector<std::string>& files, double 
   return text_of(merge_run_record(files, wall_s, results_text), 1);
 }
 
+std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions& o, const ResultsSha256& results) {
+  return text_of(optimise_run_record(out, o, results), 1);
+}
+
+std::string merge_run_record_text(const std::vector<std::string>& files, double wall_s, const ResultsSha256& results) {
+  return text_of(merge_run_record(files, wall_s, results), 1);
+}
+
 CheckSubject load_check_subject(const std::string& file, bool file_expectations, bool out_given) {
   const nlohmann::json doc = read_json_file(file);
   CheckSubject c;

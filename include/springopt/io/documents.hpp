@@ -6,11 +6,13 @@
 // src/io/problem_edit.cpp.
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "springopt/expect.hpp"
+#include "springopt/output_file.hpp"  // TextSink
 #include "springopt/problem.hpp"
 #include "springopt/results.hpp"
 #include "springopt/run_times.hpp"
@@ -36,6 +38,24 @@ std::string design_text_json(const Design& d, int indent);
 
 /// The results file's text: `springopt optimise --out` writes results_text(r, 1).
 std::string results_text(const Results& r, int indent = 1);
+
+/// The text results_text(r, 1) written to `put` piece by piece (src/io/results_writer.cpp):
+/// only the document without its "designs" and one design row at a time are ever held (not
+/// the whole document tree, not the whole text), so the memory it needs does not grow with
+/// the designs beyond the Results themselves (docs/PERFORMANCE.md, "Memory";
+/// tests/test_results_stream.cpp checks the bytes). Throws what to_json(r) throws, and before
+/// the first piece.
+void write_results(const Results& r, const TextSink& put);
+void write_results(const Results& r, std::ostream& os);
+
+/// The SHA-256 (hex) of a results text that was streamed to its file and not kept.
+struct ResultsSha256 {
+  std::string hex;
+};
+
+/// write_results into `file`, atomically (write_file_atomically_streamed, output_file.hpp:
+/// never a partial file). Returns the SHA-256 of the bytes written, for the run record.
+ResultsSha256 write_results_file(const Results& r, const std::string& file);
 
 /// How a reader obtains the problem of a results file.
 struct ResultsReadOptions {
@@ -82,6 +102,10 @@ RunTimes run_times(const Results& r);
 
 /// The run record of a `merge` of `files` (indent 1).
 std::string merge_run_record_text(const std::vector<std::string>& files, double wall_s, const std::string& results_text);
+
+/// The same two records for a results text written by write_results_file (its digest).
+std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions& o, const ResultsSha256& results);
+std::string merge_run_record_text(const std::vector<std::string>& files, double wall_s, const ResultsSha256& results);
 
 // ---- what `check` reads ----------------------------------------------------------------------
 
