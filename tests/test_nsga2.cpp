@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 
 #include "springopt/io/problem.hpp"
+#include "springopt/io/results.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/results.hpp"
 #include "springopt/search.hpp"
@@ -126,4 +127,32 @@ TEST(FrontRuleCli, UnknownFigureAndEpsilonWithoutErrorsExitWithTwo) {
                      "min_fJ has none"),
             std::string::npos)
       << err;
+}
+
+// An NSGA-II results file is a results file like any other: the CLI writes it, reads it back
+// (check, report and merge validate it first) and gets the run's whole history again, one
+// [unique, calls] pair per generation; a history that does not end at the totals is refused
+// with its path. (Before, the validator knew only enumerate, staged and nlopt, and refused
+// every NSGA-II file; the reader kept only the totals.)
+TEST(Nsga2, ItsResultsFileReadsBackWithTheWholeHistory) {
+  TempDir dir("nsga2file");
+  json doc = small_doc();
+  doc["materials"]["catalog"] = kProblems + "/../catalogs/materials.json";
+  doc["checks"]["tensile_catalog"] = kProblems + "/../catalogs/tensile-strength.json";
+  const std::string file = dir.write("p.json", doc.dump(2)), out = dir.path() + "/r.json";
+  const std::string cmd = std::string(SPRINGOPT_CLI) + " optimise " + file + " --out " + out + " --quiet >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const SearchOutcome ran = run(doc, 1);  // the same seed gives the same run (first test)
+  ASSERT_GE(ran.nsga2_history.size(), 2u);
+  const Results back = load_results(out);
+  EXPECT_EQ(back.outcome.nsga2_history, ran.nsga2_history);
+  EXPECT_EQ(to_json(back), read_json_file(out));  // and writes the same document again
+  const std::string check = std::string(SPRINGOPT_CLI) + " check " + out + " --expect 'figure_range A_w 0 1' >/dev/null";
+  EXPECT_EQ(std::system(check.c_str()), 0);
+
+  json bad = read_json_file(out);
+  bad["search"]["nsga2"]["history"].back()[1] = bad["search"]["nsga2"]["fitness_calls"].get<int>() - 1;
+  const std::string bad_file = dir.write("bad.json", bad.dump(1));
+  const std::string e = springopt::testing::error_of([&] { load_results(bad_file); });
+  EXPECT_NE(e.find("/search/nsga2/history/" + std::to_string(ran.nsga2_history.size() - 1)), std::string::npos) << e;
 }

@@ -3,6 +3,7 @@
 // Unknown extra keys are accepted (other layers add figures). Every failure is an
 // InputError "FILE: PATH: value V: RULE", so no reader meets a raw nlohmann exception.
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,28 @@ class Checker {
   void string(const json& o, const std::string& path, const char* key, bool optional = false) const {
     const json& v = member(o, path, key, optional);
     if (!(v.is_string() || (optional && v.is_null()))) fail(path + "/" + key, v, "must be a string");
+  }
+  // NSGA-II's record (io/study.hpp nsga2_json): the totals, and, when present (files since
+  // the history was written), one [unique, calls] pair per generation plus the initial
+  // population, never decreasing, the last equal to the totals.
+  void nsga2(const json& g, const std::string& at) const {
+    constexpr long long kIntMax = std::numeric_limits<int>::max();  // SearchOutcome::nsga2_history holds ints
+    const long long gens = integer(g, at, "generations", 0, kIntMax);
+    const long long unique = integer(g, at, "unique_evaluations", 0, kIntMax);
+    const long long calls = integer(g, at, "fitness_calls", unique, kIntMax);
+    if (!g.contains("history")) return;
+    const json& h = array(g, at, "history");
+    if (static_cast<long long>(h.size()) != gens + 1)
+      fail(at + "/history", json(h.size()), "must hold generations + 1 = " + std::to_string(gens + 1) + " pairs");
+    long long u0 = 0, c0 = 0;
+    for (std::size_t k = 0; k < h.size(); ++k) {
+      const std::string pk = at + "/history/" + std::to_string(k);
+      if (!h[k].is_array() || h[k].size() != 2) fail(pk, h[k], "must be a pair [unique_evaluations, fitness_calls]");
+      const long long u = integer(h[k][0], pk + "/0", u0, unique), c = integer(h[k][1], pk + "/1", c0, calls);
+      u0 = u, c0 = c;
+    }
+    if (u0 != unique || c0 != calls)
+      fail(at + "/history/" + std::to_string(h.size() - 1), h.back(), "must equal the totals [unique_evaluations, fitness_calls]");
   }
   void boolean(const json& o, const std::string& path, const char* key, bool optional = false) const {
     const json& v = member(o, path, key, optional);
@@ -260,8 +283,9 @@ class Checker {
     const json& s = object(j, "", "search");
     string(s, "/search", "space");
     const json& method = member(s, "/search", "method");
-    if (method != "enumerate" && method != "staged" && method != "nlopt")
-      fail("/search/method", method, "must be \"enumerate\", \"staged\" or \"nlopt\"");
+    if (method != "enumerate" && method != "staged" && method != "nlopt" && method != "nsga2")
+      fail("/search/method", method, "must be \"enumerate\", \"staged\", \"nlopt\" or \"nsga2\"");
+    if (method == "nsga2") nsga2(object(s, "/search", "nsga2"), "/search/nsga2");
     if (s.contains("threads")) integer(s, "/search", "threads", 0, 1 << 20);  // results/1 only
     const json& sh = object(s, "/search", "shard");
     const long long count = integer(sh, "/search/shard", "count", 1, 1 << 30);

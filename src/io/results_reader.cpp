@@ -151,10 +151,14 @@ void outcome_from_json(const json& j, Results* r) {
   if (j.contains("nlopt") && j.at("nlopt").is_array())
     for (const json& n : j.at("nlopt")) out.nlopt.push_back(nlopt_from_json(n));
   const json& search = j.at("search");
-  if (search.contains("nsga2")) {  // only the totals are recorded: the earlier generations read as (0, 0)
+  if (search.contains("nsga2")) {
     const json& g = search.at("nsga2");
-    out.nsga2_history.assign(g.value("generations", std::size_t{0}), {0, 0});
-    out.nsga2_history.push_back({g.value("unique_evaluations", 0), g.value("fitness_calls", 0)});
+    if (g.contains("history")) {
+      for (const json& p : g.at("history")) out.nsga2_history.push_back({p.at(0).get<int>(), p.at(1).get<int>()});
+    } else {  // a file from before the history was written: the totals only, earlier generations (0, 0)
+      out.nsga2_history.assign(g.value("generations", std::size_t{0}), {0, 0});
+      out.nsga2_history.push_back({g.value("unique_evaluations", 0), g.value("fitness_calls", 0)});
+    }
   }
   if (search.contains("screen")) {
     out.screened = true;

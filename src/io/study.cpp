@@ -41,6 +41,7 @@ nlohmann::json nsga2_json(const SearchSpec& s, const SearchOutcome& out) {
           {"generations", out.nsga2_history.empty() ? 0 : out.nsga2_history.size() - 1},
           {"unique_evaluations", out.nsga2_history.empty() ? 0 : out.nsga2_history.back().first},
           {"fitness_calls", out.nsga2_history.empty() ? 0 : out.nsga2_history.back().second},
+          {"history", h},
           {"counted", "unique_evaluations: designs evaluated by the model (each once, cached by design key); "
                       "fitness_calls: what NSGA-II asked for, repeats included"}};
 }

@@ -22,8 +22,10 @@ namespace springopt {
 /// "method": "nsga2", which needs a product or stock space.
 void parse_nsga2(const JsonObject& search, SearchSpec* s);
 
-/// {"population", "seed", "max_evaluations", "generations", "unique_evaluations",
-///  "fitness_calls", "history": [[unique, calls], ...]} for the results file.
+/// {"population", "seed", "max_evaluations", "max_generations", "generations",
+///  "unique_evaluations", "fitness_calls", "history": [[unique, calls], ...], "counted"} for
+/// the results file: the history has one pair per generation and one for the initial
+/// population (generations + 1), the last of them the totals.
 nlohmann::json nsga2_json(const SearchSpec& s, const SearchOutcome& out);
 
 /// Refuses at parse time what a front rule cannot do (InputError at /selection): a staged
