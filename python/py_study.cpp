@@ -26,9 +26,13 @@ struct PyResults {
     if (!text) text = results_text(res, -1);
     return *text;
   }
-  pyb::object part(const char* key) const {  // a top-level part of the document, or None
-    const pyb::dict d = from_text(json_text());
-    return d.contains(key) ? pyb::object(d[key]) : pyb::object(pyb::none());
+  mutable pyb::object parsed;  // json.loads of the text, made once (the GIL is held here)
+  pyb::object part(const char* key) const {  // a copy of a top-level part of the document, or None
+    if (!parsed) parsed = from_text(json_text());
+    const pyb::dict d = parsed;
+    if (!d.contains(key)) return pyb::none();
+    static const pyb::object* deepcopy = new pyb::object(pyb::module_::import("copy").attr("deepcopy"));  // lives as the module does
+    return (*deepcopy)(d[key]);  // the caller may change it: the cache stays as written
   }
   pyb::object at(std::size_t i) const { return pyb::cast(PyEvaluation{res.outcome.evaluations.at(i), problem}); }
   pyb::list list(const std::vector<std::size_t>& ids) const {

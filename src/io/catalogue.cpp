@@ -140,9 +140,7 @@ nlohmann::json to_json(const Material& m) {
 }
 
 nlohmann::json to_json(const std::vector<Material>& mats) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const Material& m : mats) a.push_back(to_json(m));
-  return a;
+  return json_array_of(mats);
 }
 
 std::vector<Material> parse_materials(const nlohmann::json& array, const std::string& where,

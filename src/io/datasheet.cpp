@@ -14,20 +14,16 @@ using json = nlohmann::json;
 using Field = std::pair<const char*, double Datasheet::*>;
 
 // The numbers at the top of the sheet (n_active and n_total apart: whole counts are integers).
-const Field kNumbers[] = {{"d_mm", &Datasheet::d_mm},
-                          {"D_mm", &Datasheet::D_mm},
-                          {"OD_mm", &Datasheet::OD_mm},
-                          {"ID_mm", &Datasheet::ID_mm},
-                          {"spring_index", &Datasheet::spring_index},
-                          {"L0_mm", &Datasheet::L0_mm},
-                          {"Lc_mm", &Datasheet::Lc_mm},
-                          {"Ln_mm", &Datasheet::Ln_mm},
-                          {"rate_N_per_mm", &Datasheet::rate_N_per_mm},
-                          {"Fc_N", &Datasheet::Fc_N},
-                          {"mass_g", &Datasheet::mass_g},
-                          {"stress_utilisation", &Datasheet::stress_utilisation},
-                          {"stress_utilisation_model", &Datasheet::stress_utilisation_model},
-                          {"solid_stress_utilisation", &Datasheet::solid_stress_utilisation}};
+const Field kNumbers[] = {
+    {"d_mm", &Datasheet::d_mm},         {"D_mm", &Datasheet::D_mm},
+    {"OD_mm", &Datasheet::OD_mm},       {"ID_mm", &Datasheet::ID_mm},
+    {"spring_index", &Datasheet::spring_index},
+    {"L0_mm", &Datasheet::L0_mm},       {"Lc_mm", &Datasheet::Lc_mm},       {"Ln_mm", &Datasheet::Ln_mm},
+    {"rate_N_per_mm", &Datasheet::rate_N_per_mm},
+    {"Fc_N", &Datasheet::Fc_N},         {"mass_g", &Datasheet::mass_g},
+    {"stress_utilisation", &Datasheet::stress_utilisation},
+    {"stress_utilisation_model", &Datasheet::stress_utilisation_model},
+    {"solid_stress_utilisation", &Datasheet::solid_stress_utilisation}};
 const Field kCounts[] = {{"n_active", &Datasheet::n_active}, {"n_total", &Datasheet::n_total}};
 
 // The objects of /extreme_poses and their numbers.

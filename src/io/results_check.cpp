@@ -61,7 +61,9 @@ class Checker {
   // population, never decreasing, the last equal to the totals.
   void nsga2(const json& g, const std::string& at) const {
     constexpr long long kIntMax = std::numeric_limits<int>::max();  // SearchOutcome::nsga2_history holds ints
-    const long long gens = integer(g, at, "generations", 0, kIntMax);
+    // At most max_generations (the problem file's limit: 10^6), so that a reader's per-generation
+    // record stays bounded whatever the file says.
+    const long long gens = integer(g, at, "generations", 0, 1000000);
     const long long unique = integer(g, at, "unique_evaluations", 0, kIntMax);
     const long long calls = integer(g, at, "fitness_calls", unique, kIntMax);
     if (!g.contains("history")) return;
@@ -285,7 +287,7 @@ class Checker {
     const json& method = member(s, "/search", "method");
     if (method != "enumerate" && method != "staged" && method != "nlopt" && method != "nsga2")
       fail("/search/method", method, "must be \"enumerate\", \"staged\", \"nlopt\" or \"nsga2\"");
-    if (method == "nsga2") nsga2(object(s, "/search", "nsga2"), "/search/nsga2");
+    if (method == "nsga2" || s.contains("nsga2")) nsga2(object(s, "/search", "nsga2"), "/search/nsga2");
     if (s.contains("threads")) integer(s, "/search", "threads", 0, 1 << 20);  // results/1 only
     const json& sh = object(s, "/search", "shard");
     const long long count = integer(sh, "/search/shard", "count", 1, 1 << 30);

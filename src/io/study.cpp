@@ -109,9 +109,7 @@ nlohmann::json to_json(const Exclusion& x) {
 }
 
 nlohmann::json to_json(const std::vector<Exclusion>& xs) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const Exclusion& x : xs) a.push_back(to_json(x));
-  return a;
+  return json_array_of(xs);
 }
 
 }  // namespace springopt

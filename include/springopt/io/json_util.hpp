@@ -60,6 +60,14 @@ class JsonObject {
 /// x as JSON: an integer when x is a whole number of magnitude below 2⁵³ (so whole coil
 /// counts print as 10, not 10.0, as they did when n was an int), the number otherwise.
 nlohmann::json whole_or_number(double x);
+
+/// The array [to_json(x) for each x of xs]: the list form of a value type's writer.
+template <class T>
+nlohmann::json json_array_of(const std::vector<T>& xs) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const T& x : xs) a.push_back(to_json(x));
+  return a;
+}
 /// x as a JSON number when finite, else null (NaN, ±inf: "undefined" in the results).
 nlohmann::json number_or_null(double x);
 
