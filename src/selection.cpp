@@ -94,8 +94,13 @@ bool overlaps(double a_lo, double a_hi, double b_lo, double b_hi) {
 
 SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<double>>& values,
                        const std::vector<std::vector<double>>& errors,
-                       const std::vector<std::vector<std::array<double, 2>>>& intervals) {
+                       const std::vector<std::vector<std::array<double, 2>>>& intervals,
+                       const std::vector<std::size_t>& ids) {
   check_inputs(rule, values, errors);
+  if (!ids.empty() && ids.size() != values.front().size())
+    throw std::invalid_argument("select: " + std::to_string(ids.size()) + " ids for " + std::to_string(values.front().size()) +
+                                " designs (give one per design, or none)");
+  auto id = [&](std::size_t i) { return ids.empty() ? i : ids[i]; };  // how the explanation names design i
   for (std::size_t c = 0; c < rule.criteria.size(); ++c) {
     if (rule.criteria[c].tie.kind != Kind::tolerance) continue;
     const std::string crit = "select: criterion " + std::to_string(c) + " (" + rule.criteria[c].figure + ")";
@@ -143,7 +148,7 @@ SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<
     for (std::size_t i : candidates)
       if (tie(c, i, leader)) tied.push_back(i);
     text << "Criterion " << c + 1 << ", " << cr.figure << " (" << (cr.maximise ? "max" : "min")
-         << "): leader design " << leader << " with " << g6(values[c][leader]) << "; "
+         << "): leader design " << id(leader) << " with " << g6(values[c][leader]) << "; "
          << tied.size() << " of " << candidates.size() << (candidates.size() == 1 ? " candidate" : " candidates")
          << (tied.size() == 1 ? " ties" : " tie") << " with it " << describe(cr.tie) << ".\n";
     r.tied_sets.push_back(tied);
@@ -156,9 +161,9 @@ SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<
       r.runner_up = i;
       break;
     }
-  text << "Selected design " << r.selected;
+  text << "Selected design " << id(r.selected);
   if (r.runner_up)
-    text << "; runner-up design " << *r.runner_up << ".";
+    text << "; runner-up design " << id(*r.runner_up) << ".";
   else
     text << "; no runner-up (only one design).";
   r.explanation = text.str();

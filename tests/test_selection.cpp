@@ -60,6 +60,18 @@ TEST(Select, ExactTiesAndIndexOrder) {
             "Selected design 1; runner-up design 2.");
 }
 
+// The caller's ids name the designs in the explanation (the search passes evaluation ids, so
+// that no text is rewritten afterwards); the sets stay positions. A wrong count is refused.
+TEST(Select, TheExplanationNamesDesignsByTheCallersIds) {
+  const SelectionResult r = select(single(true, TieRule::Kind::none), {{5, 7, 7, 3}}, {}, {}, {40, 11, 30, 2});
+  EXPECT_EQ(r.optimal_set, (Indices{1, 2}));
+  EXPECT_EQ(r.selected, 1u);
+  EXPECT_EQ(r.explanation,
+            "Criterion 1, f (max): leader design 11 with 7; 2 of 4 candidates tie with it by exact equality.\n"
+            "Selected design 11; runner-up design 30.");
+  EXPECT_THROW(select(single(true, TieRule::Kind::none), {{5, 7}}, {}, {}, {1, 2, 3}), std::invalid_argument);
+}
+
 TEST(Select, AbsoluteTieIsInclusiveAndMeasuredAgainstTheLeader) {
   // 1.0 − 0.5 = 0.5 exactly: |a − b| <= value includes the bound.
   EXPECT_EQ(select(single(true, TieRule::Kind::absolute, 0.5), {{0.5, 1.0, 0.25}}, {}).optimal_set,

@@ -89,9 +89,12 @@ struct SelectionResult {
 /// Throws std::invalid_argument on inconsistent sizes, a rule without criteria, a bad
 /// tolerance, or a missing, negative or NaN error estimate (for a non-NaN value).
 /// `intervals[c][i]` = {lo, hi} of design i on criterion c, required (size N, lo <= value
-/// <= hi) only for criteria with a `tolerance` tie, like `errors`.
+/// <= hi) only for criteria with a `tolerance` tie, like `errors`. `ids[i]` is the number
+/// the explanation calls design i by (empty: its position i; else exactly N of them,
+/// std::invalid_argument otherwise); the sets and indices of the result are positions.
 SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<double>>& values,
                        const std::vector<std::vector<double>>& errors,
-                       const std::vector<std::vector<std::array<double, 2>>>& intervals = {});
+                       const std::vector<std::vector<std::array<double, 2>>>& intervals = {},
+                       const std::vector<std::size_t>& ids = {});
 
 }  // namespace springopt

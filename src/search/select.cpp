@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <regex>
 
 #include "internal.hpp"
 #include "springopt/front_selection.hpp"
@@ -16,21 +15,6 @@ namespace search_detail {
 bool admissible(const SearchSpec& s, const Evaluation& e) { return exclusions(s, e).empty(); }
 
 namespace {
-
-// select() names designs by candidate position ("design 3"); rename them to evaluation ids.
-std::string relabel_designs(const std::string& text, const std::vector<std::size_t>& ids) {
-  static const std::regex word("design (\\d+)");
-  std::string out;
-  auto it = std::sregex_iterator(text.begin(), text.end(), word);
-  std::size_t last = 0;
-  for (; it != std::sregex_iterator(); ++it) {
-    out += text.substr(last, it->position() - last);
-    const std::size_t k = std::stoul((*it)[1].str());
-    out += "design " + std::to_string(k < ids.size() ? ids[k] : k);
-    last = it->position() + it->length();
-  }
-  return out + text.substr(last);
-}
 
 std::vector<std::size_t> admissible_of(const SearchOutcome& out, const std::vector<std::size_t>& idx) {
   std::vector<std::size_t> a;
@@ -83,7 +67,7 @@ SelectionResult select_evaluations(const SelectionRule& rule, const std::vector<
     errors.push_back(e);
     intervals.push_back(iv);
   }
-  SelectionResult r = select(rule, values, errors, intervals);
+  SelectionResult r = select(rule, values, errors, intervals, candidates);  // the explanation names evaluation ids
   // Map candidate positions back to evaluation indices.
   for (auto& set : r.tied_sets)
     for (auto& i : set) i = candidates[i];
@@ -91,7 +75,6 @@ SelectionResult select_evaluations(const SelectionRule& rule, const std::vector<
   for (auto& i : r.ranking) i = candidates[i];
   r.selected = candidates[r.selected];
   if (r.runner_up) r.runner_up = candidates[*r.runner_up];
-  r.explanation = relabel_designs(r.explanation, candidates);
   return r;
 }
 
