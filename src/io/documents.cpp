@@ -62,7 +62,8 @@ CheckSubject load_check_subject(const std::string& file, bool file_expectations,
   nlohmann::json block;
   std::string where = file;
   if (c.is_results) {
-    c.run = rebuild_from_results(load_results(file));  // format, required fields, then the problem
+    // format, required fields, then the problem: load_results on the document already read
+    c.run = rebuild_from_results(results_from_json(check_results_document(doc, file), file));
     const nlohmann::json& pd = doc.at("problem").at("document");
     if (pd.contains("expect")) block = pd.at("expect"), where = file + " (embedded problem)";
   } else {

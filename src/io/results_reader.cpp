@@ -223,8 +223,7 @@ Results results_from_json(const json& j, const std::string& file, const ResultsR
   return r;
 }
 
-json load_results_document(const std::string& file) {
-  json j = read_json_file(file);
+const json& check_results_document(const json& j, const std::string& file) {
   if (!j.is_object() || !j.contains("format"))
     throw InputError(input_error_message(file, "/format", j.is_object() ? json(json::value_t::discarded) : j,
                                          "not a springopt results file (no \"format\": \"" + std::string(kResultsFormat) + "\")"));
@@ -234,6 +233,12 @@ json load_results_document(const std::string& file) {
                                              kResultsFormatV1 + "\")"));
   validate_results(j, file);
   check_compact_rows(j, file);
+  return j;
+}
+
+json load_results_document(const std::string& file) {
+  json j = read_json_file(file);
+  check_results_document(j, file);
   return j;
 }
 

@@ -30,6 +30,11 @@ nlohmann::json to_json(const InputDigest& d);
 /// problem re-created from the recorded document. `file` names it in messages.
 Results results_from_json(const nlohmann::json& j, const std::string& file, const ResultsReadOptions& o = {});
 
+/// Checks a results document already read from `file` (format, version, validate_results,
+/// check_compact_rows) and returns it: what load_results does between reading and
+/// results_from_json, for a caller that has read the file for another reason.
+const nlohmann::json& check_results_document(const nlohmann::json& j, const std::string& file);
+
 /// Reads and checks a results file's document without re-creating its problem (format,
 /// version, validate_results, check_compact_rows).
 nlohmann::json load_results_document(const std::string& file);
