@@ -172,15 +172,7 @@ void bind_study(pyb::module_& m) {
         if (ex.empty()) throw InputError(p.file + ": nothing to check: no /expect block and no --expect");
         PyCheck c;
         c.verdicts = check_expectations(ex, r.res.study, r.res.outcome);
-        std::size_t pass = 0, known = 0;
-        for (const Verdict& v : c.verdicts) {
-          if (v.fails()) ++c.failing;
-          else if (v.known_disagreement) ++known;
-          else ++pass;
-        }
-        c.text = verdict_lines(c.verdicts) + std::to_string(c.verdicts.size()) + " expectations: " + std::to_string(pass) +
-                 " pass, " + std::to_string(c.failing) + " fail, " + std::to_string(known) +
-                 " known disagreements (reported, not failing)\n";
+        c.text = check_report(c.verdicts, &c.failing);
         return c;
       },
       arg("results"), arg("expectations") = std::vector<std::string>{}, arg("file_expectations") = true,

@@ -318,6 +318,18 @@ std::string verdict_lines(const std::vector<Verdict>& v) {
   return s.str();
 }
 
+std::string check_report(const std::vector<Verdict>& v, std::size_t* failing) {
+  std::size_t fail = 0, known = 0, pass = 0;
+  for (const Verdict& r : v) {
+    if (r.fails()) ++fail;
+    else if (r.known_disagreement) ++known;
+    else ++pass;
+  }
+  *failing = fail;
+  return verdict_lines(v) + std::to_string(v.size()) + " expectations: " + std::to_string(pass) + " pass, " +
+         std::to_string(fail) + " fail, " + std::to_string(known) + " known disagreements (reported, not failing)\n";
+}
+
 namespace {
 
 std::string xml_escape(const std::string& t) { return escape_markup(t, Markup::xml); }

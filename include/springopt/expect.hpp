@@ -97,6 +97,11 @@ RebuiltRun rebuild_from_results(const Results& results);
 /// One line per verdict: "[pass] id: expected …; found …; margin …; rule …".
 std::string verdict_lines(const std::vector<Verdict>& v);
 
+/// The verdict lines and the count line after them ("N expectations: P pass, F fail, K known
+/// disagreements (reported, not failing)"), as `springopt check` prints them; *failing gets
+/// the number that fail (exit code 1 when > 0).
+std::string check_report(const std::vector<Verdict>& v, std::size_t* failing);
+
 /// JUnit XML (one testsuite "springopt check", one testcase per verdict; a failing one has
 /// a <failure>, a known disagreement a <skipped> with its verdict).
 std::string junit_xml(const std::vector<Verdict>& v, const std::string& suite_name);
