@@ -1,6 +1,7 @@
 // springopt check: guards a design decision (docs/CI.md). Exit 0 when every expectation
 // holds, 1 when one fails, 2 on bad input (nothing written then).
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,31 +38,21 @@ int run_check(int argc, char** argv) {
   for (std::size_t i = 0; i < texts.size(); ++i) ex.push_back(parse_expectation_text(texts[i], run.problem, static_cast<int>(i + 1)));
   if (ex.empty()) throw InputError(file + ": nothing to check: no /expect block and no --expect");
 
-  std::string results;  // the results text written with --out
+  std::optional<Results> ran;  // the study run here (a problem file), written with --out
+  RunOptions ro;
+  ro.threads = a.integer("threads", 1, 1024).value_or(0);
   if (!sub.is_results) {  // all input is validated; now the work
-    RunOptions ro;
-    ro.threads = a.integer("threads", 1, 1024).value_or(0);
     ro.progress = stderr_progress(a.flag("quiet"));
-    Results r = run_study(run.problem, run.spec, ro);
-    if (a.value("out")) results = results_text(r);
-    run.out = std::move(r.outcome);
+    ran = run_study(run.problem, run.spec, ro);
   }
-  const std::vector<Verdict> v = check_expectations(ex, run.spec, run.out);
-  std::size_t failing = 0, known = 0, pass = 0;
-  for (const Verdict& r : v) {
-    if (r.fails()) ++failing;
-    else if (r.known_disagreement) ++known;
-    else ++pass;
-  }
-  const std::string text = verdict_lines(v) + std::to_string(v.size()) + " expectations: " + std::to_string(pass) +
-                           " pass, " + std::to_string(failing) + " fail, " + std::to_string(known) +
-                           " known disagreements (reported, not failing)\n";
+  const SearchOutcome& out = ran ? ran->outcome : run.out;
+  const std::vector<Verdict> v = check_expectations(ex, run.spec, out);
+  std::size_t failing = 0;
+  const std::string text = check_report(v, &failing);
   if (auto j = a.value("junit")) write_file_atomically(*j, junit_xml(v, run.problem.name));
-  if (auto o = a.value("out")) {
-    write_file_atomically(*o, results);
-    RunOptions ro;
-    ro.threads = a.integer("threads", 1, 1024).value_or(0);
-    write_file_atomically(run_record_file(*o), optimise_run_record_text(run.out, ro, results));
+  if (auto o = a.value("out")) {  // as optimise writes it: streamed, with its run record
+    const ResultsSha256 sha = write_results_file(*ran, *o);
+    write_file_atomically(run_record_file(*o), optimise_run_record_text(out, ro, sha));
   }
   std::fwrite(text.data(), 1, text.size(), stdout);
   return failing ? 1 : 0;

@@ -37,14 +37,6 @@ std::string design_text_json(const Design& d, int indent) { return text_of(to_js
 
 std::string results_text(const Results& r, int indent) { return text_of(to_json(r), indent); }
 
-std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions& o, const std::string& results_text) {
-  return text_of(optimise_run_record(out, o, results_text), 1);
-}
-
-std::string merge_run_record_text(const std::vector<std::string>& files, double wall_s, const std::string& results_text) {
-  return text_of(merge_run_record(files, wall_s, results_text), 1);
-}
-
 std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions& o, const ResultsSha256& results) {
   return text_of(optimise_run_record(out, o, results), 1);
 }

@@ -55,10 +55,6 @@ std::optional<json> read_record(const std::string& file) {
 
 std::string run_record_file(const std::string& results_file) { return results_file + ".run"; }
 
-json optimise_run_record(const SearchOutcome& out, const RunOptions& o, const std::string& results_text) {
-  return optimise_run_record(out, o, ResultsSha256{sha256_hex(results_text)});
-}
-
 json optimise_run_record(const SearchOutcome& out, const RunOptions& o, const ResultsSha256& results) {
   std::vector<double> times;
   for (const Evaluation& e : out.evaluations) times.push_back(e.timing_s);
@@ -70,10 +66,6 @@ json optimise_run_record(const SearchOutcome& out, const RunOptions& o, const Re
           {"shard", {{"index", o.shard_index}, {"count", o.shard_count}}},
           {"timing", timing(out.wall_s, times)},
           {"evaluation_s", times}};
-}
-
-json merge_run_record(const std::vector<std::string>& files, double wall_s, const std::string& results_text) {
-  return merge_run_record(files, wall_s, ResultsSha256{sha256_hex(results_text)});
 }
 
 json merge_run_record(const std::vector<std::string>& files, double wall_s, const ResultsSha256& results) {

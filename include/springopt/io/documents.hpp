@@ -89,10 +89,6 @@ Results load_results(const std::string& file, const ResultsReadOptions& o = {});
 /// `springopt merge parts/*.json` never takes a record for a part).
 std::string run_record_file(const std::string& results_file);
 
-/// The run record of an `optimise` run (io/run_record.hpp), for the results text it goes
-/// with, as written beside RESULTS.json (indent 1).
-std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions& o, const std::string& results_text);
-
 /// The run figures of `r` read back from its file r.file (run_times.hpp): those of the run
 /// record beside it when one matches the file (matching_run_record), else, for a
 /// springopt-results/1 file, its own /timing and /search/threads; every figure neither
@@ -100,10 +96,8 @@ std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions&
 /// keeps the file's.) Defined in src/io/run_record.cpp.
 RunTimes run_times(const Results& r);
 
-/// The run record of a `merge` of `files` (indent 1).
-std::string merge_run_record_text(const std::vector<std::string>& files, double wall_s, const std::string& results_text);
-
-/// The same two records for a results text written by write_results_file (its digest).
+/// The run record of an `optimise` run and of a `merge` of `files` (io/run_record.hpp), for
+/// the results file write_results_file wrote (its digest), as written beside it (indent 1).
 std::string optimise_run_record_text(const SearchOutcome& out, const RunOptions& o, const ResultsSha256& results);
 std::string merge_run_record_text(const std::vector<std::string>& files, double wall_s, const ResultsSha256& results);
 

@@ -22,12 +22,10 @@ constexpr const char* kRunRecordFormat = "springopt-run/1";
 
 /// The record of an `optimise` run: threads, shard, wall time, evaluation times by design
 /// id (in seconds) and the SHA-256 of the results text it goes with.
-nlohmann::json optimise_run_record(const SearchOutcome& out, const RunOptions& o, const std::string& results_text);
 nlohmann::json optimise_run_record(const SearchOutcome& out, const RunOptions& o, const ResultsSha256& results);
 
 /// The record of a `merge`: the part files, each part's own record when one lies beside it
 /// (null otherwise), the merge's wall time and the digest of the merged results text.
-nlohmann::json merge_run_record(const std::vector<std::string>& files, double wall_s, const std::string& results_text);
 nlohmann::json merge_run_record(const std::vector<std::string>& files, double wall_s, const ResultsSha256& results);
 
 /// The record beside `results_file` when one exists, is a valid record and names the
