@@ -41,6 +41,7 @@ add_library(springopt_lib
   src/stiffness_index.cpp
   src/joint.cpp
   src/workspace.cpp
+  src/section_scanner.cpp
   src/workspace_names.cpp
   src/refinement_limits.cpp
   src/material.cpp
@@ -111,7 +112,7 @@ add_library(springopt_lib
 add_library(springopt::springopt ALIAS springopt_lib)
 if(SPRINGOPT_HOT_FLAGS)
   separate_arguments(springopt_hot_flags UNIX_COMMAND "${SPRINGOPT_HOT_FLAGS}")
-  set_source_files_properties(src/spring.cpp src/stiffness_index.cpp src/joint.cpp src/workspace.cpp
+  set_source_files_properties(src/spring.cpp src/stiffness_index.cpp src/joint.cpp src/workspace.cpp src/section_scanner.cpp
     src/refinement_limits.cpp src/evaluate.cpp src/workspace_stats.cpp
     PROPERTIES COMPILE_OPTIONS "${springopt_hot_flags}")
 endif()

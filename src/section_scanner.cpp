@@ -1,0 +1,288 @@
+#include "section_scanner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace springopt::detail {
+
+// Every figure a feasible sample contributes to the results is a finite number.
+bool finite_figures(const PoseMechanics& pm) {
+  return std::isfinite(pm.kin.x) && std::isfinite(pm.kin.l[0]) && std::isfinite(pm.kin.l[1]) && pm.T.allFinite() &&
+         pm.f.vec().allFinite() && std::isfinite(pm.joint.f) && std::isfinite(pm.spring.f);
+}
+
+namespace {
+
+double abs_moment(double y, double d) { return 0.5 * (y - d) * std::abs(y - d); }  // ∫|y−d| dy
+
+constexpr int kKinematicMargins = 4;  // the first four need the kinematics only
+
+// Margin c < kKinematicMargins of a kinematic state.
+double kinematic_margin(const Limits& lim, const Kinematics& k, int c) {
+  switch (c) {
+    case 0:
+      return k.x - lim.x_min;
+    case 1:
+      return lim.x_max - k.x;
+    case 2:
+      return k.l[0] - lim.l_min;
+    default:
+      return k.l[1] - lim.l_min;
+  }
+}
+
+Margins margins(const Limits& lim, const PoseMechanics& pm) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const bool sing = pm.kin.singular;
+  Margins m;
+  for (int c = 0; c < kKinematicMargins; ++c) m[c] = kinematic_margin(lim, pm.kin, c);
+  m[4] = sing ? -inf : pm.T.x() - lim.T_min;
+  m[5] = sing ? -inf : pm.T.y() - lim.T_min;
+  m[6] = sing ? -inf : lim.T_max - pm.T.x();
+  m[7] = sing ? -inf : lim.T_max - pm.T.y();
+  return m;
+}
+
+// Sorted intersection of two sorted lists of disjoint intervals.
+std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vector<Interval>& b) {
+  std::vector<Interval> out;
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const Interval& lo = b[j].lo > a[i].lo ? b[j] : a[i];  // the later end bounds the intersection
+    const Interval& hi = b[j].hi < a[i].hi ? b[j] : a[i];
+    if (hi.hi > lo.lo) out.push_back({lo.lo, hi.hi, lo.lo_by, hi.hi_by});
+    (a[i].hi < b[j].hi ? i : j)++;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Interval> SectionScanner::intervals(double theta) {
+  theta_ = theta;
+  const double h = (lim_.y_max - lim_.y_min) / ny_;
+  if (!(tol_ > 0.0)) tol_ = kYTolRel * (lim_.y_max - lim_.y_min);
+  std::vector<double> ys;
+  std::vector<Margins> g;
+  ys.reserve(ny_ + 8);
+  g.reserve(ny_ + 8);
+  nodes_.clear();  // the nodes' mechanics: a feasible node's sample needs only its stiffness
+  double det_prev = 0.0;
+  for (int i = 0; i <= ny_; ++i) {
+    const double y = i == ny_ ? lim_.y_max : lim_.y_min + i * h;
+    const PoseMechanics pm = evaluate_pose(j_, s_, so_, Pose{y, theta}, false, scratch_);
+    ++acc_->poses_evaluated;
+    const double det = pm.kin.A.determinant();
+    if (i > 0 && (det >= 0.0) != (det_prev >= 0.0)) {
+      // A singular pose between the nodes is a pole of the tensions: the tension margins
+      // change sign there without a root. Nodes just either side of it keep every sign
+      // change visible to the scan below.
+      const double yp = root(
+          [&](double yy) {
+            return kinematics(j_.geometry, {yy, theta}, scratch_).A.determinant();
+          },
+          ys.back(), det_prev, y, det);
+      const double delta = 1e3 * tol_;
+      for (double yy : {yp - delta, yp + delta})
+        if (yy > ys.back() && yy < y) {
+          ys.push_back(yy);
+          nodes_.push_back(evaluate_pose(j_, s_, so_, Pose{yy, theta}, false, scratch_));
+          ++acc_->poses_evaluated;
+          g.push_back(margins(lim_, nodes_.back()));
+        }
+    }
+    ys.push_back(y);
+    nodes_.push_back(pm);
+    g.push_back(margins(lim_, pm));
+    det_prev = det;
+  }
+  std::vector<Interval> feasible{{lim_.y_min, lim_.y_max}};
+  for (int c = 0; c < kMargins && !feasible.empty(); ++c)
+    feasible = intersect(feasible, constraint_set(c, ys, g, feasible));
+  for (const Interval& iv : feasible) {  // the extremes of the feasible set count too
+    record(iv.lo);
+    record(iv.hi);
+  }
+  for (size_t i = 0; i < ys.size(); ++i)  // all_of, not min_element: NaN compares false
+    if (std::all_of(g[i].begin(), g[i].end(), [](double v) { return v >= 0.0; })) {
+      add_joint_stiffness(j_, Pose{ys[i], theta}, &nodes_[i], scratch_);
+      record(Pose{ys[i], theta}, nodes_[i]);
+    }
+  return feasible;
+}
+
+Section SectionScanner::section(double theta) {
+  ++acc_->sections_evaluated;
+  Section sec;
+  sec.intervals = intervals(theta);
+  const double c = std::cos(theta);
+  for (const Interval& iv : sec.intervals) {
+    sec.len += iv.hi - iv.lo;
+    sec.xy += (abs_moment(iv.hi, j_.geometry.d) - abs_moment(iv.lo, j_.geometry.d)) / (c * c);
+  }
+  return sec;
+}
+
+Margins SectionScanner::eval(double y) {
+  ++acc_->poses_evaluated;
+  return margins(lim_, evaluate_pose(j_, s_, so_, Pose{y, theta_}, false, scratch_));
+}
+// One margin at (y, θ). The x and cable-length margins need the kinematics only.
+double SectionScanner::margin(int c, double y) {
+  if (c >= kKinematicMargins) return eval(y)[c];
+  return kinematic_margin(lim_, kinematics(j_.geometry, Pose{y, theta_}, scratch_), c);
+}
+
+// {y : g_c(y) ≥ 0} over the domain, from the samples g[i][c] at ys[i].
+// Only what lies inside `within` (the set of the constraints before c) matters: a sign
+// change outside it gets a stand-in root at its bracket's midpoint (keeping the parity of
+// the crossings) instead of being refined.
+std::vector<Interval> SectionScanner::constraint_set(int c, const std::vector<double>& ys,
+                                                     const std::vector<Margins>& g,
+                                                     const std::vector<Interval>& within) {
+  auto overlaps = [&](double a, double b) {
+    for (const Interval& iv : within)
+      if (iv.lo < b && iv.hi > a) return true;
+    return false;
+  };
+  std::vector<double> roots;
+  const int n = static_cast<int>(ys.size());
+  for (int i = 1; i < n; ++i) {
+    const double g0 = g[i - 1][c], g1 = g[i][c];
+    if ((g0 >= 0.0) != (g1 >= 0.0))
+      roots.push_back(overlaps(ys[i - 1], ys[i])
+                          ? root([this, c](double yy) { return margin(c, yy); }, ys[i - 1], g0, ys[i], g1)
+                          : 0.5 * (ys[i - 1] + ys[i]));
+    if (i + 1 < n && overlaps(ys[i - 1], ys[i + 1]))
+      extremum_roots(c, ys[i - 1], g0, ys[i], g1, ys[i + 1], g[i + 1][c], &roots);
+  }
+  std::sort(roots.begin(), roots.end());
+  std::vector<Interval> out;
+  bool inside = g[0][c] >= 0.0;
+  double start = ys[0];
+  int start_by = -1;  // the domain edge
+  for (double r : roots) {
+    if (inside) out.push_back({start, r, start_by, c});
+    inside = !inside;
+    start = r;
+    start_by = c;
+  }
+  if (inside) out.push_back({start, ys[n - 1], start_by, -1});
+  return out;
+}
+
+// Brent's method (inverse quadratic interpolation, secant and bisection steps; Brent
+// 1973, ch. 4) on a bracket [a, b] where g changes sign, with g ≥ 0 counted as the
+// feasible sign. Robust at the poles of the tension margins next to a singular pose:
+// a non-finite value forces a bisection step. Returns the bracket end where g ≥ 0,
+// within tol_ of the root.
+template <class F>
+double SectionScanner::root(F&& fn, double a, double fa, double b, double fb) {
+  auto pos = [](double v) { return v >= 0.0; };
+  double c = a, fc = fa, d = b - a, e = d;
+  for (int it = 0; it < 200; ++it) {
+    if (pos(fb) == pos(fc)) {
+      c = a, fc = fa;
+      d = e = b - a;
+    }
+    if (std::abs(fc) < std::abs(fb)) {
+      a = b, b = c, c = a;
+      fa = fb, fb = fc, fc = fa;
+    }
+    const double tol1 = 2.0 * std::numeric_limits<double>::epsilon() * std::abs(b) + 0.5 * tol_;
+    const double xm = 0.5 * (c - b);
+    if (std::abs(xm) <= tol1 || fb == 0.0) break;
+    const bool finite = std::isfinite(fa) && std::isfinite(fb) && std::isfinite(fc);
+    if (finite && std::abs(e) >= tol1 && std::abs(fa) > std::abs(fb)) {
+      const double s = fb / fa;
+      double p, q;
+      if (a == c) {
+        p = 2.0 * xm * s;
+        q = 1.0 - s;
+      } else {
+        const double qq = fa / fc, r = fb / fc;
+        p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+        q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+      }
+      if (p > 0.0) q = -q;
+      p = std::abs(p);
+      if (2.0 * p < std::min(3.0 * xm * q - std::abs(tol1 * q), std::abs(e * q))) {
+        e = d;
+        d = p / q;
+      } else {
+        d = xm;
+        e = d;
+      }
+    } else {
+      d = xm;
+      e = d;
+    }
+    a = b, fa = fb;
+    b += std::abs(d) > tol1 ? d : std::copysign(tol1, xm);
+    fb = fn(b);
+  }
+  return pos(fb) ? b : c;  // the end on the feasible side of this constraint
+}
+
+// An interior discrete minimum with all three samples ≥ 0 (or maximum with all < 0)
+// may hide two roots between the nodes; the parabola through the three samples says
+// whether that is plausible, and a golden-section search settles it.
+void SectionScanner::extremum_roots(int c, double y0, double g0, double y1, double g1, double y2, double g2,
+                                    std::vector<double>* roots) {
+  const bool low = g0 >= 0.0 && g1 >= 0.0 && g2 >= 0.0 && g1 < g0 && g1 <= g2;
+  const bool high = g0 < 0.0 && g1 < 0.0 && g2 < 0.0 && g1 > g0 && g1 >= g2;
+  if (!(low || high) || !std::isfinite(g0 + g1 + g2)) return;
+  const double s = low ? 1.0 : -1.0;  // minimise s·g
+  // Newton form p(y) = g0 + d1 (y − y0) + curv (y − y0)(y − y1), vertex where p' = 0.
+  const double d1 = (g1 - g0) / (y1 - y0), d2 = (g2 - g1) / (y2 - y1);
+  const double curv = (d2 - d1) / (y2 - y0);
+  if (!(s * curv > 0.0)) return;
+  const double yv = 0.5 * (y0 + y1) - d1 / (2.0 * curv);
+  const double pred = s * (g0 + d1 * (yv - y0) + curv * (yv - y0) * (yv - y1));
+  if (pred > 0.5 * s * g1) return;  // the extremum stays well clear of zero
+  // Golden section on s·g over [y0, y2].
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = y0, b = y2;
+  double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
+  double f1 = s * margin(c, x1), f2 = s * margin(c, x2);
+  for (int it = 0; it < 200 && b - a > 1e-6 * (y2 - y0); ++it) {
+    if (f1 < 0.0 || f2 < 0.0) break;  // crossed: a bracket exists
+    if (f1 < f2) {
+      b = x2, x2 = x1, f2 = f1;
+      x1 = b - phi * (b - a), f1 = s * margin(c, x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2;
+      x2 = a + phi * (b - a), f2 = s * margin(c, x2);
+    }
+  }
+  const double xm = f1 < f2 ? x1 : x2, fm = std::min(f1, f2);
+  if (fm >= 0.0) return;
+  roots->push_back(root([this, c](double yy) { return margin(c, yy); }, y0, g0, xm, s * fm));
+  roots->push_back(root([this, c](double yy) { return margin(c, yy); }, xm, s * fm, y2, g2));
+}
+
+// A feasible pose: updates min f_J and the extremes over the workspace.
+void SectionScanner::record(double y) {
+  const Pose p{y, theta_};
+  const PoseMechanics pm = evaluate_pose(j_, s_, so_, p, true, scratch_);
+  ++acc_->poses_evaluated;
+  record(p, pm);
+}
+// The same for a pose already evaluated with its stiffness (a grid node: not counted again).
+void SectionScanner::record(const Pose& p, const PoseMechanics& pm) {
+  // An interval end is feasible by construction up to the root tolerance; a pose whose
+  // figures are not all finite is not a sample of the workspace at all.
+  if (pm.kin.singular || !finite_figures(pm)) return;
+  ++acc_->feasible_samples;
+  if (!(pm.joint.f >= acc_->min_fJ)) {  // also replaces the initial NaN
+    acc_->min_fJ = pm.joint.f;
+    acc_->min_fJ_pose = p;
+  }
+  acc_->y_feasible_min = std::fmin(acc_->y_feasible_min, p.y);
+  acc_->max_compression_force = std::fmax(acc_->max_compression_force, -pm.f.y);
+  acc_->max_tension = std::fmax(acc_->max_tension, pm.T.maxCoeff());
+  if (observer_ && *observer_) (*observer_)(pm);
+}
+
+}  // namespace springopt::detail
