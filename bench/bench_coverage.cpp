@@ -11,6 +11,9 @@
 // Run (from the repository root, after building with -DSPRINGOPT_BUILD_BENCH=ON):
 //   nice build/bench_coverage [problems/zhang2020-full.json] [--threads 2]
 //        [--tols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8] [--csv per-design.csv] [--only n,material,R,r]
+//        [--grid-everywhere]
+// --grid-everywhere: the runs under test scan every section on the y grid
+// (WorkspaceOptions::predicted_sections = false); the references always do.
 #include <time.h>
 
 #include <algorithm>
@@ -85,6 +88,7 @@ int main(int argc, char** argv) {
   int threads = 2;
   std::vector<double> tols{1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
   std::vector<double> only;
+  bool predict = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -98,6 +102,7 @@ int main(int argc, char** argv) {
     else if (a == "--tols") tols = parse_list(next());
     else if (a == "--csv") csv = next();
     else if (a == "--only") only = parse_list(next());
+    else if (a == "--grid-everywhere") predict = false;
     else file = a;
   }
   const Problem p = load_problem(file);
@@ -120,6 +125,9 @@ int main(int argc, char** argv) {
   WorkspaceOptions ref = base, chk = base;
   ref.ntheta = 4 * base.ntheta, ref.ny = 2 * base.ny, ref.area_rel_tol = 1e-10, ref.max_depth = 20;
   chk.ntheta = 3 * base.ntheta, chk.ny = 3 * base.ny, chk.area_rel_tol = 1e-10, chk.max_depth = 20;
+  // Both scan every section on the y grid: a structure that predicted sections miss (an
+  // island between sections of one structure) is then an error the coverage counts.
+  ref.predicted_sections = chk.predicted_sections = false;
   std::vector<Run> R(N), C(N);
   std::vector<std::vector<Run>> T(tols.size(), std::vector<Run>(N));
   std::fprintf(stderr, "%zu designs, %d threads\n", N, threads);
@@ -129,6 +137,7 @@ int main(int argc, char** argv) {
     for (std::size_t t = 0; t < tols.size(); ++t) {
       WorkspaceOptions wo = base;
       wo.area_rel_tol = tols[t];
+      wo.predicted_sections = predict;
       T[t][i] = run(p, springs[i], wo);
     }
   });
@@ -143,18 +152,20 @@ int main(int argc, char** argv) {
     ref_cpu.push_back(R[i].cpu_s);
     ref_cpu_max = std::max(ref_cpu_max, R[i].cpu_s);
   }
-  std::printf("problem %s, %zu designs; base ny=%d ntheta=%d max_depth=%d\n", file.c_str(), N, base.ny, base.ntheta,
-              base.max_depth);
+  std::printf("problem %s, %zu designs; base ny=%d ntheta=%d max_depth=%d; %s\n", file.c_str(), N, base.ny,
+              base.ntheta, base.max_depth, predict ? "predicted sections" : "the y grid in every section");
   std::printf("reference: ny=%d ntheta=%d tol=%g depth=%d; check: ny=%d ntheta=%d\n", ref.ny, ref.ntheta,
               ref.area_rel_tol, ref.max_depth, chk.ny, chk.ntheta);
   std::printf("reference vs check: max |diff| %.2e m rad (max relative %.2e); max reference estimate %.2e;"
               " reference CPU per design median %.3f s, max %.3f s\n",
               ref_abs, ref_rel, ref_est, quantile(ref_cpu, 0.5), ref_cpu_max);
   std::printf("\n| tol | coverage | misses | worst err/est | median err/est | max rel. error | poses median | poses max |"
-              " CPU/design median [ms] | max [ms] | max/median | stopped by floor / depth / budget |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              " CPU/design median [ms] | max [ms] | max/median | stopped by floor / depth / budget |"
+              " sections: predicted / failed / all |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t t = 0; t < tols.size(); ++t) {
     std::size_t covered = 0, n_floor = 0, n_depth = 0, n_budget = 0;
+    long long n_pred = 0, n_failed = 0, n_sec = 0;
     std::vector<double> ratio, poses, cpu;
     double worst = 0.0, max_rel = 0.0;
     for (std::size_t i = 0; i < N; ++i) {
@@ -170,12 +181,13 @@ int main(int argc, char** argv) {
       n_floor += w.panels_at_floor > 0;
       n_depth += w.panels_at_depth > 0;
       n_budget += w.panels_at_budget > 0;
+      n_pred += w.sections_predicted, n_failed += w.predictions_failed, n_sec += w.sections_evaluated;
     }
     const double cmed = quantile(cpu, 0.5), cmax = *std::max_element(cpu.begin(), cpu.end());
-    std::printf("| %g | %.2f %% | %zu | %.3g | %.3g | %.2e | %.0f | %.0f | %.2f | %.1f | %.1f | %zu / %zu / %zu |\n", tols[t],
+    std::printf("| %g | %.2f %% | %zu | %.3g | %.3g | %.2e | %.0f | %.0f | %.2f | %.1f | %.1f | %zu / %zu / %zu | %lld / %lld / %lld |\n", tols[t],
                 100.0 * covered / N, N - covered, worst, quantile(ratio, 0.5), max_rel, quantile(poses, 0.5),
                 *std::max_element(poses.begin(), poses.end()), 1e3 * cmed, 1e3 * cmax, cmax / cmed, n_floor, n_depth,
-                n_budget);
+                n_budget, n_pred, n_failed, n_sec);
   }
   if (!csv.empty()) {
     FILE* f = std::fopen(csv.c_str(), "w");

@@ -2,7 +2,9 @@
 // (close to the median cost of the 1764-design product: 21.1k poses against a median of
 // 21.1k at 1e-5, bench_coverage) and for the design of issue 13 whose refinement ran away
 // (n = 10, No. 4, R = 32.5 mm, r = 0.75 mm) at max_depth 14 and 22. The counters give poses,
-// sections and which limit ended the refinement; docs/PERFORMANCE.md has the ratios. Run:
+// sections and which limit ended the refinement; docs/PERFORMANCE.md has the ratios. The
+// paper's design also with the y grid in every section (no predicted sections), the old
+// engine kept as the reference. Run:
 //   nice build/bench_refinement --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -17,8 +19,10 @@ namespace {
 
 const double kTols[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
 
-void run(benchmark::State& st, const Spring& s) {
+// predict = false: the y grid in every section (the engine before predicted sections).
+void run(benchmark::State& st, const Spring& s, bool predict = true) {
   WorkspaceOptions wo;
+  wo.predicted_sections = predict;
   wo.area_rel_tol = kTols[st.range(0)];
   wo.max_depth = static_cast<int>(st.range(1));
   const Joint j = springopt::testing::paper_joint();
@@ -34,6 +38,7 @@ void run(benchmark::State& st, const Spring& s) {
 
 void BM_PaperDesign(benchmark::State& st) { run(st, springopt::testing::paper_choice()); }
 void BM_CliffDesign(benchmark::State& st) { run(st, springopt::testing::paper_spring(10, 4, 0.0325, 0.00075)); }
+void BM_PaperDesignGridEverywhere(benchmark::State& st) { run(st, springopt::testing::paper_choice(), false); }
 
 void args(benchmark::internal::Benchmark* b) {
   for (int depth : {14, 22})
@@ -45,5 +50,6 @@ void args(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_PaperDesign)->Apply(args);
 BENCHMARK(BM_CliffDesign)->Apply(args);
+BENCHMARK(BM_PaperDesignGridEverywhere)->Apply(args);
 
 BENCHMARK_MAIN();

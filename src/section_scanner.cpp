@@ -112,10 +112,14 @@ std::vector<Interval> SectionScanner::intervals(double theta) {
   return feasible;
 }
 
-Section SectionScanner::section(double theta) {
+Section SectionScanner::section(double theta, const SectionGuess* guess) {
   ++acc_->sections_evaluated;
   Section sec;
-  sec.intervals = intervals(theta);
+  std::optional<std::vector<Interval>> predicted;
+  if (guess) predicted = predicted_intervals(theta, *guess);
+  if (predicted) ++acc_->sections_predicted;
+  if (guess && !predicted) ++acc_->predictions_failed;
+  sec.intervals = predicted ? std::move(*predicted) : intervals(theta);
   const double c = std::cos(theta);
   for (const Interval& iv : sec.intervals) {
     sec.len += iv.hi - iv.lo;
@@ -283,6 +287,100 @@ void SectionScanner::record(const Pose& p, const PoseMechanics& pm) {
   acc_->max_compression_force = std::fmax(acc_->max_compression_force, -pm.f.y);
   acc_->max_tension = std::fmax(acc_->max_tension, pm.T.maxCoeff());
   if (observer_ && *observer_) (*observer_)(pm);
+}
+
+SectionGuess guess_section(const Section* a, const Section& m, const Section* b, double t) {
+  SectionGuess g;
+  g.intervals = m.intervals;  // the structure (the bounding constraints) they share
+  auto end = [](const Section& s, std::size_t k, bool lo) { return lo ? s.intervals[k].lo : s.intervals[k].hi; };
+  for (std::size_t k = 0; k < 2 * m.intervals.size(); ++k) {
+    const bool lo = k % 2 == 0;
+    double y, spread;
+    if (a && b) {  // Lagrange weights of the nodes 0, 1/2, 1 at t
+      const double ya = end(*a, k / 2, lo), ym = end(m, k / 2, lo), yb = end(*b, k / 2, lo);
+      y = 2.0 * (t - 0.5) * (t - 1.0) * ya - 4.0 * t * (t - 1.0) * ym + 2.0 * t * (t - 0.5) * yb;
+      spread = std::abs(ya - 2.0 * ym + yb) / 8.0;
+    } else {  // the line through m and the one given, halfway between them
+      const double yo = end(a ? *a : *b, k / 2, lo), ym = end(m, k / 2, lo);
+      y = 0.5 * (yo + ym);
+      spread = 0.25 * std::abs(yo - ym);
+    }
+    (lo ? g.intervals[k / 2].lo : g.intervals[k / 2].hi) = y;
+    g.spread.push_back(spread);
+  }
+  return g;
+}
+
+// The root of margin c nearest the guess, searched outward from it in steps of 2·spread
+// (at least 2 root tolerances) growing 4× a step, within [below, above]; then refined by
+// root(). A lo end has the feasible side above its root, a hi end below. None when the
+// margin does not change sign within the limits: the structure is not the guessed one.
+std::optional<double> SectionScanner::find_end(int c, bool lo, double y_guess, double spread, double below,
+                                               double above) {
+  if (!(below < above)) return std::nullopt;
+  auto f = [this, c](double yy) { return margin(c, yy); };
+  double y0 = std::clamp(y_guess, below, above), f0 = f(y0);
+  const double dir = (lo == (f0 >= 0.0)) ? -1.0 : 1.0;  // toward the infeasible side's root
+  double step = std::max(2.0 * spread, 2.0 * tol_);
+  for (int it = 0; it < 16; ++it, step *= 4.0) {
+    double y1 = y0 + dir * step;
+    const bool last = dir < 0.0 ? y1 <= below : y1 >= above;
+    if (last) y1 = dir < 0.0 ? below : above;
+    const double f1 = f(y1);
+    if ((f1 >= 0.0) != (f0 >= 0.0)) return dir < 0.0 ? root(f, y1, f1, y0, f0) : root(f, y0, f0, y1, f1);
+    if (last) return std::nullopt;
+    y0 = y1, f0 = f1;
+  }
+  return std::nullopt;
+}
+
+// The section at θ if it holds the guessed structure. Each end bounded by a constraint is
+// found by find_end between the end found before it and the guess of the next; an end at
+// the domain edge is the edge. Then every end and every interval's midpoint is evaluated:
+// all eight margins must be ≥ 0 there and the sign of det A the same at the three (no
+// singular pose inside). The feasible samples (ends, midpoints) are recorded only when the
+// whole section holds; else none, and nullopt.
+std::optional<std::vector<Interval>> SectionScanner::predicted_intervals(double theta, const SectionGuess& guess) {
+  theta_ = theta;
+  if (!(tol_ > 0.0)) tol_ = kYTolRel * (lim_.y_max - lim_.y_min);
+  std::vector<Interval> out = guess.intervals;
+  const std::size_t n_ends = 2 * out.size();
+  auto end_at = [&](std::size_t k) -> double& { return k % 2 == 0 ? out[k / 2].lo : out[k / 2].hi; };
+  auto by_at = [&](std::size_t k) { return k % 2 == 0 ? out[k / 2].lo_by : out[k / 2].hi_by; };
+  for (std::size_t k = 0; k < n_ends; ++k) {
+    const bool lo = k % 2 == 0;
+    const int by = by_at(k);
+    if (by < 0) {  // the domain edge: only the first end or the last can be there
+      if (k != 0 && k + 1 != n_ends) return std::nullopt;
+      end_at(k) = lo ? lim_.y_min : lim_.y_max;
+      continue;
+    }
+    const double below = k == 0 ? lim_.y_min : end_at(k - 1);
+    const double above = k + 1 == n_ends ? lim_.y_max : end_at(k + 1);  // the next end's guess
+    const std::optional<double> y = find_end(by, lo, end_at(k), guess.spread[k], below, above);
+    if (!y) return std::nullopt;
+    end_at(k) = *y;
+  }
+  for (std::size_t k = 1; k < n_ends; ++k)
+    if (!(end_at(k) > end_at(k - 1))) return std::nullopt;
+  pending_.clear();
+  for (const Interval& iv : out) {
+    int det_sign = 0;
+    for (double y : {iv.lo, 0.5 * (iv.lo + iv.hi), iv.hi}) {
+      const Pose p{y, theta};
+      PoseMechanics pm = evaluate_pose(j_, s_, so_, p, false, scratch_);
+      ++acc_->poses_evaluated;
+      const Margins m = margins(lim_, pm);
+      if (!std::all_of(m.begin(), m.end(), [](double v) { return v >= 0.0; })) return std::nullopt;
+      const int sign = pm.kin.A.determinant() >= 0.0 ? 1 : -1;
+      if (det_sign != 0 && sign != det_sign) return std::nullopt;
+      det_sign = sign;
+      add_joint_stiffness(j_, p, &pm, scratch_);
+      pending_.emplace_back(p, pm);
+    }
+  }
+  for (const auto& [p, pm] : pending_) record(p, pm);
+  return out;
 }
 
 }  // namespace springopt::detail

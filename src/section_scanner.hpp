@@ -8,6 +8,7 @@
 #include "springopt/workspace.hpp"
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace springopt::detail {
@@ -33,6 +34,22 @@ struct Section {
   std::vector<Interval> intervals;
 };
 
+// What a refined section is expected to hold, from the three sections of its panel: the
+// same intervals, bounded by the same constraints, each end where the quadratic through the
+// panel's ends puts it, and the scale of that prediction's error per end [m].
+struct SectionGuess {
+  std::vector<Interval> intervals;
+  std::vector<double> spread;  // 2 per interval: lo, hi
+};
+
+// The guess at θ_a + t·h, t = 1/4 or 3/4, from the sections a, m, b at θ_a, θ_a + h/2,
+// θ_a + h that share one structure (same_structure). With all three, each end is the
+// quadratic through them, and its spread its distance from the straight line through the
+// two nearest, |y_a − 2 y_m + y_b|/8. With one of a, b null (the far one, whose structure
+// differs), each end is the straight line through the two, and its spread a quarter of
+// their difference: the size of the step from the nearer section, as a scale to search in.
+SectionGuess guess_section(const Section* a, const Section& m, const Section* b, double t);
+
 // Finds the feasible y-intervals of one section constraint by constraint: each margin is
 // sampled on the y grid; every sign change is refined by a bracketing root finder, and
 // every interior extremum that the parabola through its three nodes predicts may cross
@@ -52,8 +69,10 @@ class SectionScanner {
 
   // The feasible intervals of the section at θ [rad], sorted and disjoint.
   std::vector<Interval> intervals(double theta);
-  // The same with the section's length and first moment; counts one section.
-  Section section(double theta);
+  // The same with the section's length and first moment; counts one section. With a guess
+  // (WorkspaceOptions::predicted_sections), the intervals are found from it if its checks
+  // hold (predicted_intervals), else by intervals().
+  Section section(double theta, const SectionGuess* guess = nullptr);
 
  private:
   Margins eval(double y);
@@ -65,6 +84,8 @@ class SectionScanner {
   void extremum_roots(int c, double y0, double g0, double y1, double g1, double y2, double g2,
                       std::vector<double>* roots);
   void record(double y);
+  std::optional<std::vector<Interval>> predicted_intervals(double theta, const SectionGuess& guess);
+  std::optional<double> find_end(int c, bool lo, double y_guess, double spread, double below, double above);
   void record(const Pose& p, const PoseMechanics& pm);
 
   const Joint& j_;
@@ -75,6 +96,7 @@ class SectionScanner {
   WorkspaceResult* acc_;
   const FeasibleObserver* observer_;
   double theta_ = 0.0, tol_ = 0.0;
+  std::vector<std::pair<Pose, PoseMechanics>> pending_;  // a prediction's samples, until it holds
   std::vector<PoseMechanics> nodes_;  // the section's nodes (parallel to its ys), reused
   PoseScratch scratch_;               // the trigonometry and coil sums of the section's θ (spring.hpp)
 };

@@ -28,7 +28,9 @@ namespace {
 
 using detail::finite_figures;
 using detail::kYTolRel;
+using detail::guess_section;
 using detail::Section;
+using detail::SectionGuess;
 using detail::SectionScanner;
 
 // The structure of a section: how many feasible intervals, and which constraint (or the
@@ -53,9 +55,9 @@ class ThetaIntegrator {
   // floor: the tolerances were raised to the round-off floor; budget: the most sections
   // the design may use (0 = none); res counts sections and final panels.
   ThetaIntegrator(SectionScanner& scan, double tol_w, double tol_xy, bool floor, double span, int max_depth,
-                  std::int64_t budget, WorkspaceResult* res)
+                  std::int64_t budget, bool predict, WorkspaceResult* res)
       : scan_(scan), tol_w_(tol_w), tol_xy_(tol_xy), floor_(floor), span_(span), max_depth_(max_depth),
-        budget_(budget), res_(res) {}
+        budget_(budget), predict_(predict), res_(res) {}
 
   // The two sections of a panel's children are reserved when the panel splits, so the
   // budget is never exceeded: a panel splits only if its children's four sections fit
@@ -64,8 +66,16 @@ class ThetaIntegrator {
              int depth) {
     reserved_ -= 2;  // this panel's two sections, reserved by its parent or by start()
     const double m = 0.5 * (a + b);
-    const Section fl = scan_.section(0.5 * (a + m));
-    const Section fr = scan_.section(0.5 * (m + b));
+    // A new section between two sections of one structure is predicted from them
+    // (WorkspaceOptions::predicted_sections): from the quadratic through the panel's three
+    // sections when all three share it, else from the straight line through the two. An
+    // empty structure is scanned on the grid, since nothing would catch an island opening.
+    const bool left = predict_ && !fm.intervals.empty() && same_structure(fa, fm);
+    const bool right = predict_ && !fm.intervals.empty() && same_structure(fm, fb);
+    const SectionGuess gl = left ? guess_section(&fa, fm, right ? &fb : nullptr, 0.25) : SectionGuess{};
+    const SectionGuess gr = right ? guess_section(left ? &fa : nullptr, fm, &fb, 0.75) : SectionGuess{};
+    const Section fl = scan_.section(0.5 * (a + m), left ? &gl : nullptr);
+    const Section fr = scan_.section(0.5 * (m + b), right ? &gr : nullptr);
     const double h = b - a;
     // One structure in all five sections (the same intervals, each end bounded by the same
     // constraint): Simpson and |S2 − S1|; else the trapezoid and its monotone bound
@@ -104,6 +114,7 @@ class ThetaIntegrator {
   double span_;
   int max_depth_;
   std::int64_t budget_;
+  bool predict_;
   WorkspaceResult* res_;
   std::int64_t reserved_ = 0;
 };
@@ -244,7 +255,7 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
   res.A_w_tol = tt.tol_w;
   res.y_root_tol = tt.y_root;
   ThetaIntegrator integ(scan, tt.tol_w, tt.tol_xy, tt.floor_w || tt.floor_xy, span, wopt.max_depth,
-                        wopt.max_sections, &res);
+                        wopt.max_sections, wopt.predicted_sections, &res);
   integ.start(np);
   for (int i = 0; i < np; ++i) {
     const double a = lim.theta_min + i * h, b = i + 1 == np ? lim.theta_max : a + h;

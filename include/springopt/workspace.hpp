@@ -61,6 +61,14 @@ struct WorkspaceOptions {
   /// inner-side length, ...) is then ≥ the full one and a maximum ≤. A_w is the
   /// trapezoid over the sections, its error the monotone bound Σ h·|Δf|/2.
   bool coarse = false;
+  /// A refined section whose panel's three sections share one structure (the same
+  /// intervals, each end bounded by the same constraint) is found without the y grid: each
+  /// end from the quadratic through the panel's ends, bracketed outward and refined as a
+  /// root of its bounding constraint; then every end and interval midpoint must satisfy all
+  /// eight constraints, with no singular pose between them, or the section is scanned on
+  /// the grid after all (docs/PERFORMANCE.md, "Predicted sections"). false: the grid in
+  /// every section (the reference path of the benchmarks). Not in the problem format.
+  bool predicted_sections = true;
   /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
   /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
   bool valid(std::string* why = nullptr) const;
@@ -91,6 +99,9 @@ struct WorkspaceResult {
   double A_w_tol = -1.0;            ///< absolute tolerance aimed at, after the floor [m·rad]
   double y_root_tol = -1.0;         ///< tolerance of the boundary roots [m]
   std::int64_t sections_evaluated = 0;
+  /// Of those, found from a prediction (WorkspaceOptions::predicted_sections), and the
+  /// predictions that failed their checks (those sections were scanned on the grid).
+  std::int64_t sections_predicted = 0, predictions_failed = 0;
   std::int64_t panels_at_tolerance = 0, panels_at_floor = 0, panels_at_depth = 0, panels_at_budget = 0;
   /// True for a coarse pass (WorkspaceOptions::coarse). nominal_roots: the full analysis
   /// would keep the nominal root tolerance at this pass's estimates of A_w and A_xy if its
