@@ -44,9 +44,10 @@ Margins margins(const Limits& lim, const PoseMechanics& pm) {
   return m;
 }
 
-// Sorted intersection of two sorted lists of disjoint intervals.
-std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vector<Interval>& b) {
-  std::vector<Interval> out;
+// Sorted intersection of two sorted lists of disjoint intervals, into *out (not a or b).
+void intersect(const std::vector<Interval>& a, const std::vector<Interval>& b, std::vector<Interval>* out_) {
+  std::vector<Interval>& out = *out_;
+  out.clear();
   size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
     const Interval& lo = b[j].lo > a[i].lo ? b[j] : a[i];  // the later end bounds the intersection
@@ -54,19 +55,20 @@ std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vecto
     if (hi.hi > lo.lo) out.push_back({lo.lo, hi.hi, lo.lo_by, hi.hi_by});
     (a[i].hi < b[j].hi ? i : j)++;
   }
-  return out;
 }
 
 }  // namespace
 
-std::vector<Interval> SectionScanner::intervals(double theta) {
+std::vector<Interval> SectionScanner::intervals(double theta, Neighbours near) {
   theta_ = theta;
+  near_ = near;
+  roots_.clear();
   const double h = (lim_.y_max - lim_.y_min) / ny_;
   if (!(tol_ > 0.0)) tol_ = kYTolRel * (lim_.y_max - lim_.y_min);
-  std::vector<double> ys;
-  std::vector<Margins> g;
-  ys.reserve(ny_ + 8);
-  g.reserve(ny_ + 8);
+  std::vector<double>& ys = ys_;  // buffers kept from section to section
+  std::vector<Margins>& g = g_;
+  ys.clear();
+  g.clear();
   nodes_.clear();  // the nodes' mechanics: a feasible node's sample needs only its stiffness
   double det_prev = 0.0;
   for (int i = 0; i <= ny_; ++i) {
@@ -97,9 +99,13 @@ std::vector<Interval> SectionScanner::intervals(double theta) {
     g.push_back(margins(lim_, pm));
     det_prev = det;
   }
-  std::vector<Interval> feasible{{lim_.y_min, lim_.y_max}};
-  for (int c = 0; c < kMargins && !feasible.empty(); ++c)
-    feasible = intersect(feasible, constraint_set(c, ys, g, feasible));
+  std::vector<Interval>& feasible = feasible_;  // buffers kept from section to section
+  feasible.assign(1, {lim_.y_min, lim_.y_max});
+  for (int c = 0; c < kMargins && !feasible.empty(); ++c) {
+    constraint_set(c, ys, g, feasible, &set_);
+    intersect(feasible, set_, &next_);
+    feasible.swap(next_);
+  }
   for (const Interval& iv : feasible) {  // the extremes of the feasible set count too
     record(iv.lo);
     record(iv.hi);
@@ -112,14 +118,22 @@ std::vector<Interval> SectionScanner::intervals(double theta) {
   return feasible;
 }
 
-Section SectionScanner::section(double theta, const SectionGuess* guess) {
+Section SectionScanner::section(double theta, const SectionGuess* guess, Neighbours near) {
   ++acc_->sections_evaluated;
   Section sec;
   std::optional<std::vector<Interval>> predicted;
   if (guess) predicted = predicted_intervals(theta, *guess);
   if (predicted) ++acc_->sections_predicted;
   if (guess && !predicted) ++acc_->predictions_failed;
-  sec.intervals = predicted ? std::move(*predicted) : intervals(theta);
+  sec.intervals = predicted ? std::move(*predicted) : intervals(theta, near);
+  if (predicted) {  // its roots are its ends
+    for (const Interval& iv : sec.intervals) {
+      if (iv.lo_by >= 0) sec.roots.emplace_back(iv.lo, iv.lo_by);
+      if (iv.hi_by >= 0) sec.roots.emplace_back(iv.hi, iv.hi_by);
+    }
+  } else {
+    sec.roots = roots_;
+  }
   const double c = std::cos(theta);
   for (const Interval& iv : sec.intervals) {
     sec.len += iv.hi - iv.lo;
@@ -142,27 +156,27 @@ double SectionScanner::margin(int c, double y) {
 // Only what lies inside `within` (the set of the constraints before c) matters: a sign
 // change outside it gets a stand-in root at its bracket's midpoint (keeping the parity of
 // the crossings) instead of being refined.
-std::vector<Interval> SectionScanner::constraint_set(int c, const std::vector<double>& ys,
-                                                     const std::vector<Margins>& g,
-                                                     const std::vector<Interval>& within) {
+void SectionScanner::constraint_set(int c, const std::vector<double>& ys, const std::vector<Margins>& g,
+                                    const std::vector<Interval>& within, std::vector<Interval>* out_) {
   auto overlaps = [&](double a, double b) {
     for (const Interval& iv : within)
       if (iv.lo < b && iv.hi > a) return true;
     return false;
   };
-  std::vector<double> roots;
+  std::vector<double>& roots = set_roots_;
+  roots.clear();
   const int n = static_cast<int>(ys.size());
   for (int i = 1; i < n; ++i) {
     const double g0 = g[i - 1][c], g1 = g[i][c];
     if ((g0 >= 0.0) != (g1 >= 0.0))
-      roots.push_back(overlaps(ys[i - 1], ys[i])
-                          ? root([this, c](double yy) { return margin(c, yy); }, ys[i - 1], g0, ys[i], g1)
-                          : 0.5 * (ys[i - 1] + ys[i]));
+      roots.push_back(overlaps(ys[i - 1], ys[i]) ? bracket_root(c, ys[i - 1], g0, ys[i], g1)
+                                                 : 0.5 * (ys[i - 1] + ys[i]));
     if (i + 1 < n && overlaps(ys[i - 1], ys[i + 1]))
       extremum_roots(c, ys[i - 1], g0, ys[i], g1, ys[i + 1], g[i + 1][c], &roots);
   }
   std::sort(roots.begin(), roots.end());
-  std::vector<Interval> out;
+  std::vector<Interval>& out = *out_;
+  out.clear();
   bool inside = g[0][c] >= 0.0;
   double start = ys[0];
   int start_by = -1;  // the domain edge
@@ -173,7 +187,6 @@ std::vector<Interval> SectionScanner::constraint_set(int c, const std::vector<do
     start_by = c;
   }
   if (inside) out.push_back({start, ys[n - 1], start_by, -1});
-  return out;
 }
 
 // Brent's method (inverse quadratic interpolation, secant and bisection steps; Brent
@@ -229,6 +242,42 @@ double SectionScanner::root(F&& fn, double a, double fa, double b, double fb) {
   return pos(fb) ? b : c;  // the end on the feasible side of this constraint
 }
 
+// The root of margin c in the grid bracket [y0, y1] (g0, g1 of opposite feasibility),
+// recorded in roots_. The neighbours' roots of c inside the bracket say where it is: the margin is evaluated
+// at their mean, which narrows the bracket to one side; with two or more such ends it is
+// also evaluated at twice their half-spread beyond, toward the root, which narrows it to
+// that step if the sign changes there. Brent's method finishes on what is left. With no such
+// root it is Brent's method on the whole bracket. Either way the result is within tol_.
+double SectionScanner::bracket_root(int c, double y0, double g0, double y1, double g1) {
+  auto f = [this, c](double yy) { return margin(c, yy); };
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Section* s : {near_.a, near_.b})
+    if (s)
+      for (const auto& [y, by] : s->roots)
+        if (by == c && y > y0 && y < y1) lo = std::min(lo, y), hi = std::max(hi, y);
+  const double r = lo <= hi ? warm_root(c, y0, g0, y1, g1, lo, hi) : root(f, y0, g0, y1, g1);
+  roots_.emplace_back(r, c);
+  return r;
+}
+
+// bracket_root from the neighbours' roots of c in [lo, hi] ⊂ (y0, y1).
+double SectionScanner::warm_root(int c, double y0, double g0, double y1, double g1, double lo, double hi) {
+  auto f = [this, c](double yy) { return margin(c, yy); };
+  const double ym = 0.5 * (lo + hi), fm = f(ym);
+  const bool up = (fm >= 0.0) == (g0 >= 0.0);  // the root lies above ym
+  double ya = up ? ym : y0, fa = up ? fm : g0, yb = up ? y1 : ym, fb = up ? g1 : fm;  // ya < yb
+  if (hi > lo) {
+    const double yp = up ? ym + (hi - lo) : ym - (hi - lo);
+    if (yp > ya && yp < yb) {
+      const double fp = f(yp);
+      const bool between = (fp >= 0.0) != (fm >= 0.0);  // the root lies between ym and yp
+      if (up == between) yb = yp, fb = fp;
+      else ya = yp, fa = fp;
+    }
+  }
+  return root(f, ya, fa, yb, fb);
+}
+
 // An interior discrete minimum with all three samples ≥ 0 (or maximum with all < 0)
 // may hide two roots between the nodes; the parabola through the three samples says
 // whether that is plausible, and a golden-section search settles it.
@@ -264,6 +313,8 @@ void SectionScanner::extremum_roots(int c, double y0, double g0, double y1, doub
   if (fm >= 0.0) return;
   roots->push_back(root([this, c](double yy) { return margin(c, yy); }, y0, g0, xm, s * fm));
   roots->push_back(root([this, c](double yy) { return margin(c, yy); }, xm, s * fm, y2, g2));
+  roots_.emplace_back(roots->end()[-2], c);
+  roots_.emplace_back(roots->back(), c);
 }
 
 // A feasible pose: updates min f_J and the extremes over the workspace.

@@ -32,6 +32,10 @@ struct Section {
   double len = 0.0;  // Σ (hi − lo) [m]
   double xy = 0.0;   // sec²θ Σ ∫ |y − d| dy over the intervals [m²/rad]
   std::vector<Interval> intervals;
+  // Every boundary root the scan refined, with its constraint (0–7): the ends of the
+  // intervals and the roots that later constraints cut away. They warm-start the roots of
+  // the sections scanned next to this one (SectionScanner::bracket_root).
+  std::vector<std::pair<double, int>> roots;
 };
 
 // What a refined section is expected to hold, from the three sections of its panel: the
@@ -50,6 +54,13 @@ struct SectionGuess {
 // their difference: the size of the step from the nearer section, as a scale to search in.
 SectionGuess guess_section(const Section* a, const Section& m, const Section* b, double t);
 
+// The sections either side of one about to be scanned on the grid (either may be null):
+// their roots warm-start the roots of the same constraints.
+struct Neighbours {
+  const Section* a = nullptr;
+  const Section* b = nullptr;
+};
+
 // Finds the feasible y-intervals of one section constraint by constraint: each margin is
 // sampled on the y grid; every sign change is refined by a bracketing root finder, and
 // every interior extremum that the parabola through its three nodes predicts may cross
@@ -67,20 +78,24 @@ class SectionScanner {
   // Tolerance of the boundary roots [m]; nominal kYTolRel of the y range until set.
   void set_root_tol(double t) { tol_ = t; }
 
-  // The feasible intervals of the section at θ [rad], sorted and disjoint.
-  std::vector<Interval> intervals(double theta);
+  // The feasible intervals of the section at θ [rad], sorted and disjoint. A bracket of a
+  // constraint's sign change that holds neighbours' roots of that constraint is narrowed
+  // from them before Brent's method (bracket_root).
+  std::vector<Interval> intervals(double theta, Neighbours near = {});
   // The same with the section's length and first moment; counts one section. With a guess
   // (WorkspaceOptions::predicted_sections), the intervals are found from it if its checks
   // hold (predicted_intervals), else by intervals().
-  Section section(double theta, const SectionGuess* guess = nullptr);
+  Section section(double theta, const SectionGuess* guess = nullptr, Neighbours near = {});
 
  private:
   Margins eval(double y);
   double margin(int c, double y);
-  std::vector<Interval> constraint_set(int c, const std::vector<double>& ys, const std::vector<Margins>& g,
-                                       const std::vector<Interval>& within);
+  void constraint_set(int c, const std::vector<double>& ys, const std::vector<Margins>& g,
+                      const std::vector<Interval>& within, std::vector<Interval>* out);
   template <class F>
   double root(F&& fn, double a, double fa, double b, double fb);
+  double bracket_root(int c, double y0, double g0, double y1, double g1);
+  double warm_root(int c, double y0, double g0, double y1, double g1, double lo, double hi);
   void extremum_roots(int c, double y0, double g0, double y1, double g1, double y2, double g2,
                       std::vector<double>* roots);
   void record(double y);
@@ -96,6 +111,12 @@ class SectionScanner {
   WorkspaceResult* acc_;
   const FeasibleObserver* observer_;
   double theta_ = 0.0, tol_ = 0.0;
+  Neighbours near_;                         // of the section being scanned
+  std::vector<std::pair<double, int>> roots_;  // the roots it refined (Section::roots)
+  // Buffers of intervals() and constraint_set(), kept so a section allocates nothing.
+  std::vector<double> ys_, set_roots_;
+  std::vector<Margins> g_;
+  std::vector<Interval> feasible_, set_, next_;
   std::vector<std::pair<Pose, PoseMechanics>> pending_;  // a prediction's samples, until it holds
   std::vector<PoseMechanics> nodes_;  // the section's nodes (parallel to its ys), reused
   PoseScratch scratch_;               // the trigonometry and coil sums of the section's θ (spring.hpp)

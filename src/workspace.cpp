@@ -74,8 +74,9 @@ class ThetaIntegrator {
     const bool right = predict_ && !fm.intervals.empty() && same_structure(fm, fb);
     const SectionGuess gl = left ? guess_section(&fa, fm, right ? &fb : nullptr, 0.25) : SectionGuess{};
     const SectionGuess gr = right ? guess_section(left ? &fa : nullptr, fm, &fb, 0.75) : SectionGuess{};
-    const Section fl = scan_.section(0.5 * (a + m), left ? &gl : nullptr);
-    const Section fr = scan_.section(0.5 * (m + b), right ? &gr : nullptr);
+    using Near = detail::Neighbours;  // warm-started roots go with predicted sections
+    const Section fl = scan_.section(0.5 * (a + m), left ? &gl : nullptr, predict_ ? Near{&fa, &fm} : Near{});
+    const Section fr = scan_.section(0.5 * (m + b), right ? &gr : nullptr, predict_ ? Near{&fm, &fb} : Near{});
     const double h = b - a;
     // One structure in all five sections (the same intervals, each end bounded by the same
     // constraint): Simpson and |S2 − S1|; else the trapezoid and its monotone bound
@@ -231,9 +232,30 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
   const int np = wopt.ntheta;
   const double h = span / np;
   std::vector<Section> ends(np + 1), mids(np);
+  // The panels' ends are scanned on the grid. A midpoint between two ends of one structure
+  // is predicted from them, as in the refinement: by the quadratic through three ends where
+  // the end before or after shares the structure too, else by the straight line.
+  auto mid_guess = [&](int i, SectionGuess* g) {
+    if (!wopt.predicted_sections || ends[i].intervals.empty() || !same_structure(ends[i], ends[i + 1])) return false;
+    if (i > 0 && same_structure(ends[i - 1], ends[i])) *g = guess_section(&ends[i - 1], ends[i], &ends[i + 1], 0.75);
+    else if (i + 2 <= np && same_structure(ends[i + 1], ends[i + 2]))
+      *g = guess_section(&ends[i], ends[i + 1], &ends[i + 2], 0.25);
+    else *g = guess_section(&ends[i], ends[i + 1], nullptr, 0.25);
+    return true;
+  };
   auto initial_pass = [&] {
+    // The ends are scanned cold, exactly as the coarse pass scans them (its sections are
+    // some of these ends, and its samples must be theirs bit for bit); the midpoints are
+    // predicted, or warm-started from the ends, with predicted sections.
+    using Near = detail::Neighbours;
+    const bool warm = wopt.predicted_sections;
     for (int i = 0; i <= np; ++i) ends[i] = scan.section(i == np ? lim.theta_max : lim.theta_min + i * h);
-    for (int i = 0; i < np; ++i) mids[i] = scan.section(lim.theta_min + (i + 0.5) * h);
+    for (int i = 0; i < np; ++i) {
+      SectionGuess g;
+      const bool predict = mid_guess(i, &g);
+      mids[i] = scan.section(lim.theta_min + (i + 0.5) * h, predict ? &g : nullptr,
+                             warm ? Near{&ends[i], &ends[i + 1]} : Near{});
+    }
   };
   initial_pass();
   // Coarse Simpson estimate sets the absolute tolerances; a floor of 1e-9 of the domain

@@ -77,16 +77,18 @@ TEST(FractionalCoils, IntegerNReproducesTheFormerPaperDesignFiguresBitForBit) {
   // refined, so there are 4670 feasible samples instead of 3861 and the largest model
   // stress over them rose by 4.6e-6 relative; min_fJ is unchanged. Retaken for issue 13's
   // predicted sections (a refined section between sections of one structure is found from
-  // its neighbours' ends, without the y grid): A_w moved by 2.4e-13 (6.2e-12 relative) within
-  // its 4.7e-9 estimate, the grid nodes of those sections are no longer samples (2398 instead
-  // of 4670); min_fJ and the largest model stress are bit for bit unchanged.
+  // its neighbours' ends, without the y grid, and so is an initial panel's midpoint between
+  // ends of one structure; a section still on the grid warm-starts its roots): A_w moved by
+  // 3.5e-13 (9.0e-12 relative) within its 4.7e-9 estimate, the grid nodes of predicted
+  // sections are no longer samples (2120 instead of 4670); min_fJ is bit for bit unchanged,
+  // the largest model stress (at an interval end, a root) moved by 9.0e-14 relative.
   WorkspaceLoads loads;
   const WorkspaceResult w = workspace_of(10, &loads);
-  EXPECT_EQ(w.A_w, 0x1.3fdf3acc2cdep-5);
+  EXPECT_EQ(w.A_w, 0x1.3fdf3acc29178p-5);
   EXPECT_EQ(w.min_fJ, 0x1.d7d9a3645d8c3p+30);
-  EXPECT_EQ(w.A_xy, 0x1.e345bcda7a2ebp-10);
-  EXPECT_EQ(loads.max_stress.tau_eq, 0x1.9cd557d0d38f9p+28);
-  EXPECT_EQ(w.feasible_samples, 2398);
+  EXPECT_EQ(w.A_xy, 0x1.e345bcda74ec4p-10);
+  EXPECT_EQ(loads.max_stress.tau_eq, 0x1.9cd557d0d366ap+28);
+  EXPECT_EQ(w.feasible_samples, 2120);
 }
 
 TEST(FractionalCoils, CoilCountAndSpans) {

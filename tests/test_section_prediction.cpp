@@ -219,3 +219,42 @@ TEST(SectionPrediction, AnalysesWithAndWithoutPredictionAgreeWithinTheirEstimate
         }
   EXPECT_GE(compared, 40);
 }
+
+// Warm-started roots of the grid scan: neighbours' roots only narrow the bracket in which
+// Brent's method runs, so the intervals are the cold scan's to within the root tolerance,
+// whether the hints are the true neighbours' roots or false ones spread over the whole y
+// range for every constraint. Catches a narrowing that keeps the wrong side of the hint,
+// or a probe step that leaves the bracket.
+TEST(SectionPrediction, WarmStartedRootsAreTheColdScansRootsWhateverTheHints) {
+  const Joint j = paper_joint();
+  const Limits lim = paper_limits();
+  const Spring s = paper_choice();
+  const SpringOptions so;
+  const double tol = detail::kYTolRel * (lim.y_max - lim.y_min);
+  Section false_hints;
+  for (int c = 0; c < detail::kMargins; ++c)
+    for (int k = 0; k < 37; ++k) false_hints.roots.emplace_back(lim.y_min + (k + 0.5 + 0.01 * c) / 37 * (lim.y_max - lim.y_min), c);
+  int roots_compared = 0;
+  for (double th = lim.theta_min + 0.01; th < lim.theta_max; th += 0.05) {
+    WorkspaceResult acc;
+    SectionScanner scan(j, s, lim, so, 24, &acc);
+    const Section before = scan.section(th - 0.004), after = scan.section(th + 0.004);
+    const Section cold = scan.section(th);
+    for (const detail::Neighbours& near :
+         {detail::Neighbours{&before, &after}, detail::Neighbours{&false_hints, nullptr}}) {
+      const Section warm = scan.section(th, nullptr, near);
+      ASSERT_TRUE(same_structure(warm, cold)) << th;
+      for (std::size_t k = 0; k < cold.intervals.size(); ++k) {
+        EXPECT_NEAR(warm.intervals[k].lo, cold.intervals[k].lo, 2 * tol) << th;
+        EXPECT_NEAR(warm.intervals[k].hi, cold.intervals[k].hi, 2 * tol) << th;
+      }
+      ASSERT_EQ(warm.roots.size(), cold.roots.size()) << th;
+      for (std::size_t k = 0; k < cold.roots.size(); ++k) {
+        EXPECT_EQ(warm.roots[k].second, cold.roots[k].second) << th;
+        EXPECT_NEAR(warm.roots[k].first, cold.roots[k].first, 2 * tol) << th;
+        ++roots_compared;
+      }
+    }
+  }
+  EXPECT_GE(roots_compared, 100);
+}

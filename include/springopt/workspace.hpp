@@ -66,8 +66,11 @@ struct WorkspaceOptions {
   /// end from the quadratic through the panel's ends, bracketed outward and refined as a
   /// root of its bounding constraint; then every end and interval midpoint must satisfy all
   /// eight constraints, with no singular pose between them, or the section is scanned on
-  /// the grid after all (docs/PERFORMANCE.md, "Predicted sections"). false: the grid in
-  /// every section (the reference path of the benchmarks). Not in the problem format.
+  /// the grid after all (docs/PERFORMANCE.md, "Predicted sections"). The initial panels'
+  /// midpoints are predicted alike from the panels' ends. A section still scanned on the
+  /// grid starts each root from its neighbours' roots of the same constraint. false: the grid
+  /// in every section and cold roots, the engine before (the benchmarks' reference path).
+  /// Not in the problem format.
   bool predicted_sections = true;
   /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
   /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
