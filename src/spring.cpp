@@ -39,10 +39,17 @@ CoilFrame coil_frame(int k, double n, Pose pose) {
 
 // Pitch per radian of α: s = p/(2π), p = arc length / n = y θ / (n sin θ). `sin_theta` is sin θ
 // (unused below kStraightTheta).
+// θ / sin θ: the arc length of the spring's axis per unit height y (its Taylor form
+// 1 + θ²/6 below kStraightTheta). `sin_theta` is sin θ (unused below kStraightTheta).
+double straight_ratio(double t, double sin_theta) {
+  return std::abs(t) < kStraightTheta ? 1.0 + t * t / 6.0 : t / sin_theta;
+}
+
+// The pitch from the ratio above: y · ratio / (2π n).
+double pitch_of_ratio(double n, double y, double ratio) { return y * ratio / (2.0 * kPi * n); }
+
 double pitch_per_radian(double n, Pose pose, double sin_theta) {
-  const double t = pose.theta;
-  const double ratio = std::abs(t) < kStraightTheta ? 1.0 + t * t / 6.0 : t / sin_theta;
-  return pose.y * ratio / (2.0 * kPi * n);
+  return pitch_of_ratio(n, pose.y, straight_ratio(pose.theta, sin_theta));
 }
 
 // Whole coils N = ⌊n⌋ and the fraction f = n − N of the partial last one (docs/MODEL.md §3.5).
@@ -81,6 +88,8 @@ struct PoseScratch::Coils {
   };
   bool filled = false;  // the entry below belongs to the key (n, theta)
   double n = 0.0, theta = 0.0;
+  int whole = 0, count = 0;  // whole_coils(n) and coil_count(n)
+  double ratio = 1.0;        // θ / sin θ as pitch_per_radian takes it (1 + θ²/6 below kStraightTheta)
   // Unit-height frames (ĉ_k = C_k / y, sin φ_k, cos φ_k) of every coil segment, the partial
   // last coil included (coil_count(n) of them).
   std::vector<std::array<double, 4>> frames;
@@ -120,6 +129,8 @@ const PoseScratch::Coils& coils_of(double n, double theta, PoseScratch& scratch)
     cs.Bxs += cx * sp, cs.Bxc += cx * cp, cs.Bys += cy * sp, cs.Byc += cy * cp;
   }
   c.sums = cs;
+  c.whole = N, c.count = count;
+  c.ratio = straight_ratio(theta, std::sin(theta));
   c.n = n, c.theta = theta, c.filled = true;
   return c;
 }
@@ -154,7 +165,7 @@ PartialIntegrals partial_integrals(double b) {
 //   D_t += R [C0 zzᵀ + s C1 (zcᵀ + czᵀ) + s² C2 ccᵀ − R J0 (zeᵀ + ezᵀ) − R s J1 (ceᵀ + ecᵀ) + R² β eeᵀ].
 void add_partial_coil(double n, double R, Pose pose, Vec2 end, double s, const PoseScratch::Coils& coils,
                       ComplianceParts* out) {
-  const int N = whole_coils(n);
+  const int N = coils.whole;
   const double beta = 2.0 * kPi * (n - N);
   const auto& fr = coils.frames[static_cast<std::size_t>(N)];
   const double y = pose.y;
@@ -180,12 +191,14 @@ void add_partial_coil(double n, double R, Pose pose, Vec2 end, double s, const P
 // (n, θ) sums of CoilSums: cost O(1) per pose. A partial last coil (fractional n) is
 // added by add_partial_coil; for integer n nothing is added.
 ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end, PoseScratch& scratch) {
-  const double s = pitch_per_radian(n, pose, scratch.trig(pose.theta).s);
+  // The ratio, N and the coil count come with the coil sums of (n, θ): computed as
+  // pitch_per_radian, whole_coils and coil_count compute them, once per (n, θ).
+  const PoseScratch::Coils& coils = coils_of(n, pose.theta, scratch);
+  const double s = pitch_of_ratio(n, pose.y, coils.ratio);
   const double pi2 = kPi * kPi;
   const double a3 = 4.0 * kPi * pi2 / 3.0;
-  const PoseScratch::Coils& coils = coils_of(n, pose.theta, scratch);
   const PoseScratch::Coils::Sums& cs = coils.sums;
-  const double y = pose.y, X = end.x(), Y = end.y(), nn = whole_coils(n);
+  const double y = pose.y, X = end.x(), Y = end.y(), nn = coils.whole;
   // Σ z zᵀ (symmetric), with w0 = (X, −Y, 1) and G = Σ g = (−A1, A2, 0).
   Mat3 zz;
   zz(0, 0) = nn * X * X - 2.0 * y * X * cs.A1 + y * y * cs.A11;
@@ -198,6 +211,7 @@ ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end, PoseSc
   const double w[3] = {X, -Y, 1.0};
   const double gc[3][2] = {{-cs.Bxs, -cs.Bxc}, {cs.Bys, cs.Byc}, {0.0, 0.0}};
   double zc1[3][3];
+#pragma GCC unroll 3  // unrolled, every index below is a constant: no loop, no indexing
   for (int i = 0; i < 3; ++i) {
     zc1[i][0] = w[i] * cs.S1 + y * gc[i][0];
     zc1[i][1] = w[i] * cs.C1 + y * gc[i][1];
@@ -209,13 +223,15 @@ ComplianceParts compliance_parts(double n, double R, Pose pose, Vec2 end, PoseSc
   const double cc[3][3] = {{cs.S2, cs.SC, 0.0}, {cs.SC, cs.C2, 0.0}, {0.0, 0.0, 0.0}};
   const double ee[3][3] = {{cs.C2, -cs.SC, 0.0}, {-cs.SC, cs.S2, 0.0}, {0.0, 0.0, 0.0}};
   ComplianceParts out;
+#pragma GCC unroll 3
   for (int i = 0; i < 3; ++i)
+#pragma GCC unroll 3
     for (int j = i; j < 3; ++j) {
       const double common = kPi * zz(i, j) + s * pi2 * (zc1[i][j] + zc1[j][i]);
       out.bending(i, j) = out.bending(j, i) = R * (common + ab * cc[i][j]);
       out.torsion(i, j) = out.torsion(j, i) = R * (common + at * cc[i][j] + ee_t * ee[i][j]);
     }
-  if (coil_count(n) > whole_coils(n)) add_partial_coil(n, R, pose, end, s, coils, &out);
+  if (coils.count > coils.whole) add_partial_coil(n, R, pose, end, s, coils, &out);
   return out;
 }
 
@@ -265,12 +281,29 @@ Mat3 combine(const ComplianceParts& parts, const Spring& s) {
   return parts.bending / (s.E * second_moment(s.r)) + parts.torsion / (s.G * polar_moment(s.r));
 }
 
+namespace {
+
+// combine() for parts that are symmetric bit for bit, as the closed form builds them: its
+// whole coils set (i, j) and (j, i) to one value, and the partial coil adds outer products
+// z zᵀ and sums z cᵀ + c zᵀ, whose (i, j) and (j, i) are the same products added in the
+// other order (tests/test_cheaper_poses.cpp checks it). The upper triangle is divided as
+// combine divides it and mirrored: 12 divisions, not 18. Not for the quadrature, whose
+// Eigen outer products of expressions differ across the diagonal in the last bit.
+Mat3 combine_symmetric(const ComplianceParts& parts, const Spring& s) {
+  const double ei = s.E * second_moment(s.r), gj = s.G * polar_moment(s.r);
+  Mat3 d;
+#pragma GCC unroll 3
+  for (int j = 0; j < 3; ++j)
+#pragma GCC unroll 3
+    for (int i = 0; i <= j; ++i) d(i, j) = d(j, i) = parts.bending(i, j) / ei + parts.torsion(i, j) / gj;
+  return d;
+}
+
+}  // namespace
+
 Mat3 compliance(const Spring& s, Pose pose, Vec2 end, const SpringOptions& opt, PoseScratch& scratch) {
-  const ComplianceParts parts =
-      opt.integral == CoilIntegral::closed_form
-          ? compliance_parts(s.n, s.R, pose, end, scratch)
-          : compliance_parts_quadrature(s.n, s.R, pose, end, opt.quadrature_nodes);
-  return combine(parts, s);
+  if (opt.integral == CoilIntegral::closed_form) return combine_symmetric(compliance_parts(s.n, s.R, pose, end, scratch), s);
+  return combine(compliance_parts_quadrature(s.n, s.R, pose, end, opt.quadrature_nodes), s);
 }
 
 Mat3 compliance(const Spring& s, Pose pose, Vec2 end, const SpringOptions& opt) {
@@ -347,16 +380,33 @@ Vec3 internal_moments(double n, double R, Pose pose, Vec2 end, const SpringForce
   return Vec3(ca * hc(0) + sa * hc(2), hc(1), -sa * hc(0) + ca * hc(2));
 }
 
-CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k, PoseScratch& scratch) {
-  const auto& fr = coils_of(n, pose.theta, scratch).frames[static_cast<std::size_t>(k)];
+namespace {
+
+// coil_load of frame `fr` with the pitch s already known.
+CoilLoad coil_load_of(const std::array<double, 4>& fr, double s, Pose pose, Vec2 end, const SpringForce& f) {
   const double sp = fr[2], cp = fr[3];
   const Vec2 delta = end - pose.y * Vec2(fr[0], fr[1]);
   CoilLoad c;
   c.Z0 = delta.x() * f.y - delta.y() * f.x + f.m;  // ((O2 − C_k) × F)_z + m
   c.F_cx = sp * f.y + cp * f.x;
   c.F_cy = cp * f.y - sp * f.x;
-  c.s = pitch_per_radian(n, pose, scratch.trig(pose.theta).s);
+  c.s = s;
   return c;
+}
+
+}  // namespace
+
+CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k, PoseScratch& scratch) {
+  const auto& fr = coils_of(n, pose.theta, scratch).frames[static_cast<std::size_t>(k)];
+  return coil_load_of(fr, pitch_per_radian(n, pose, scratch.trig(pose.theta).s), pose, end, f);
+}
+
+void coil_loads(double n, Pose pose, Vec2 end, const SpringForce& f, PoseScratch& scratch,
+                std::vector<CoilLoad>* out) {
+  const PoseScratch::Coils& coils = coils_of(n, pose.theta, scratch);
+  const double s = pitch_of_ratio(n, pose.y, coils.ratio);
+  out->resize(coils.frames.size());
+  for (std::size_t k = 0; k < coils.frames.size(); ++k) (*out)[k] = coil_load_of(coils.frames[k], s, pose, end, f);
 }
 
 CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k) {

@@ -121,6 +121,7 @@ struct CoilLaw {
 struct WireStressScratch::Data {
   struct Best { double g; int j; double err; };
   std::vector<manufacturing_detail::CoilLaw> laws;
+  std::vector<CoilLoad> loads;
   std::vector<Best> best;
   manufacturing_detail::AlphaTable partial{2.0 * manufacturing_detail::kPi};
   PoseScratch pose;
@@ -134,18 +135,16 @@ WireStressScratch& WireStressScratch::operator=(WireStressScratch&&) noexcept = 
 namespace manufacturing_detail {
 namespace {
 
-// The grid of coil k of n: the shared whole-coil table, or the scratch's one for the partial coil.
-const AlphaTable& alpha_table(double n, int k, AlphaTable& partial) {
-  const double span = coil_span(n, k);
+// The grid of a coil of angle `span` (coil_span): the shared whole-coil table, or the
+// scratch's one for the partial coil.
+const AlphaTable& alpha_table(double span, AlphaTable& partial) {
   if (span == 2.0 * kPi) return alpha_table();
   if (partial.span != span) partial = AlphaTable(span);
   return partial;
 }
 
-}  // namespace
-
-CoilLaw coil_law(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, int k, PoseScratch& scratch) {
-  const CoilLoad c = coil_load(s.n, pose, end, f, k, scratch);  // the spring model's own law
+// The coil law of one coil from the spring model's own law (spring.hpp, coil_load).
+CoilLaw coil_law(const Spring& s, const CoilLoad& c) {
   CoilLaw law;
   law.q = s.R * c.F_cy;
   law.p = s.R * c.F_cx;
@@ -153,6 +152,8 @@ CoilLaw coil_law(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, int
   law.b = c.s * c.F_cx;
   return law;
 }
+
+}  // namespace
 
 WireStress wire_stress_at(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, int coil, double alpha) {
   WireStress w;
@@ -172,17 +173,22 @@ WireStress wire_stress_at(const Spring& s, Pose pose, Vec2 end, const SpringForc
 WireStress max_wire_stress_above(const Spring& s, Pose pose, Vec2 end, const SpringForce& f, double floor_g,
                                  WireStressScratch& scratch) {
   const double h = 2.0 * kPi / kAlphaIntervals;
-  const int coils = coil_count(s.n);
   using Best = WireStressScratch::Data::Best;
   std::vector<CoilLaw>& laws = scratch.data().laws;  // reused: no allocation per sample
   std::vector<Best>& best = scratch.data().best;
   AlphaTable& partial = scratch.data().partial;
+  std::vector<CoilLoad>& loads = scratch.data().loads;
+  coil_loads(s.n, pose, end, f, scratch.data().pose, &loads);  // every coil's law at once
+  const int coils = static_cast<int>(loads.size());             // coil_count(s.n)
+  // Every coil but the last spans 2π (coil_span); the last is the partial one, if any.
+  const double last_span = coil_span(s.n, coils - 1);
+  auto table = [&](int k) -> const AlphaTable& { return k + 1 < coils ? alpha_table() : alpha_table(last_span, partial); };
   laws.resize(static_cast<std::size_t>(coils));
   best.assign(static_cast<std::size_t>(coils), Best{-1.0, -1, 0.0});
   double pose_best = floor_g;
   for (int k = 0; k < coils; ++k) {
-    const AlphaTable& t = alpha_table(s.n, k, partial);
-    const CoilLaw law = coil_law(s, pose, end, f, k, scratch.data().pose);
+    const AlphaTable& t = table(k);
+    const CoilLaw law = coil_law(s, loads[static_cast<std::size_t>(k)]);
     laws[k] = law;
     if (law.bound() <= pose_best) continue;
     Best b{-1.0, 0, h * h * law.curvature_bound() / 8.0};
@@ -199,7 +205,7 @@ WireStress max_wire_stress_above(const Spring& s, Pose pose, Vec2 end, const Spr
   for (int k = 0; k < coils; ++k) {
     const Best& b = best[k];
     if (b.j < 0 || b.g + b.err < pose_best) continue;
-    const AlphaTable& t = alpha_table(s.n, k, partial);
+    const AlphaTable& t = table(k);
     const CoilLaw& law = laws[k];
     const double lo = t.alpha[std::max(b.j - 1, 0)];
     const double hi = t.alpha[std::min(b.j + 1, kAlphaIntervals)];

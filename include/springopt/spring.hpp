@@ -11,6 +11,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "springopt/detail/angle_trig.hpp"
 #include "springopt/types.hpp"
@@ -192,5 +193,9 @@ struct CoilLoad {
 };
 CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k, PoseScratch& scratch);
 CoilLoad coil_load(double n, Pose pose, Vec2 end, const SpringForce& f, int k);
+/// coil_load of every coil k = 0 … coil_count(n) − 1 into (*out)[k] (resized), bit for bit
+/// the same, with one look-up of the coil frames and one pitch for the pose: O(n).
+void coil_loads(double n, Pose pose, Vec2 end, const SpringForce& f, PoseScratch& scratch,
+                std::vector<CoilLoad>* out);
 
 }  // namespace springopt
