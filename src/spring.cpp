@@ -24,17 +24,26 @@ struct CoilFrame {
   double phi;    // arc angle φ_k = kθ/n of the frame
 };
 
-// Frame of coil k (docs/MODEL.md §3): C_k = (R_c (1 − cos φ_k), −R_c sin φ_k), R_c = −y/sin θ.
-CoilFrame coil_frame(int k, double n, Pose pose) {
-  const double phi = k * pose.theta / n;
+// The arc angle φ_k = kθ/n of coil k's frame.
+double coil_angle(int k, double n, double theta) { return k * theta / n; }
+
+// Frame of coil k (docs/MODEL.md §3): C_k = (R_c (1 − cos φ_k), −R_c sin φ_k), R_c = −y/sin θ,
+// with sin θ and sin φ_k given (a caller that has them computes none again; both unused
+// below kStraightTheta).
+CoilFrame coil_frame(int k, double n, Pose pose, double sin_theta, double sin_phi) {
+  const double phi = coil_angle(k, n, pose.theta);
   if (std::abs(pose.theta) < kStraightTheta) {
     // Taylor form of the arc to O(θ²): x = −y k² θ / (2 n²), y = y k / n.
     const double q = static_cast<double>(k) / n;
     return {Vec2(-0.5 * pose.y * q * q * pose.theta, pose.y * q), phi};
   }
-  const double st = std::sin(pose.theta);
+  const double st = sin_theta;
   const double half = std::sin(0.5 * phi);
-  return {Vec2(-pose.y * 2.0 * half * half / st, pose.y * std::sin(phi) / st), phi};
+  return {Vec2(-pose.y * 2.0 * half * half / st, pose.y * sin_phi / st), phi};
+}
+
+CoilFrame coil_frame(int k, double n, Pose pose) {
+  return coil_frame(k, n, pose, std::sin(pose.theta), std::sin(coil_angle(k, n, pose.theta)));
 }
 
 // Pitch per radian of α: s = p/(2π), p = arc length / n = y θ / (n sin θ). `sin_theta` is sin θ
@@ -116,9 +125,11 @@ const PoseScratch::Coils& coils_of(double n, double theta, PoseScratch& scratch)
   const int count = coil_count(n), N = whole_coils(n);
   c.frames.resize(static_cast<std::size_t>(count));
   const Pose unit{1.0, theta};
+  const double sin_theta = std::sin(theta);  // once, not once a coil
   for (int k = 0; k < count; ++k) {
-    const CoilFrame fr = coil_frame(k, n, unit);
-    c.frames[k] = {fr.origin.x(), fr.origin.y(), std::sin(fr.phi), std::cos(fr.phi)};
+    const double phi = coil_angle(k, n, theta), sin_phi = std::sin(phi);  // for the frame and the table
+    const CoilFrame fr = coil_frame(k, n, unit, sin_theta, sin_phi);
+    c.frames[k] = {fr.origin.x(), fr.origin.y(), sin_phi, std::cos(phi)};
   }
   PoseScratch::Coils::Sums cs;
   for (int k = 0; k < N; ++k) {
@@ -130,7 +141,7 @@ const PoseScratch::Coils& coils_of(double n, double theta, PoseScratch& scratch)
   }
   c.sums = cs;
   c.whole = N, c.count = count;
-  c.ratio = straight_ratio(theta, std::sin(theta));
+  c.ratio = straight_ratio(theta, sin_theta);
   c.n = n, c.theta = theta, c.filled = true;
   return c;
 }
