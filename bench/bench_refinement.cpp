@@ -1,6 +1,6 @@
 // Time of the area computation per design at each supported tolerance, for the paper's design
-// (close to the median cost of the 1764-design product: 21.1k poses against a median of
-// 21.1k at 1e-5, bench_coverage) and for the design of issue 13 whose refinement ran away
+// (close to the median cost of the 1764-design product: 9.3k poses against a median of 9.3k
+// at 1e-5, bench_coverage, with predicted sections) and for the design of issue 13 whose refinement ran away
 // (n = 10, No. 4, R = 32.5 mm, r = 0.75 mm) at max_depth 14 and 22. The counters give poses,
 // sections and which limit ended the refinement; docs/PERFORMANCE.md has the ratios. The
 // paper's design also with the y grid in every section (no predicted sections), the old

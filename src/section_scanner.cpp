@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace springopt::detail {
 
@@ -115,6 +116,7 @@ std::vector<Interval> SectionScanner::intervals(double theta, Neighbours near) {
       add_joint_stiffness(j_, Pose{ys[i], theta}, &nodes_[i], scratch_);
       record(Pose{ys[i], theta}, nodes_[i]);
     }
+  near_ = {};  // the neighbours belong to this scan only
   return feasible;
 }
 
@@ -264,15 +266,17 @@ double SectionScanner::bracket_root(int c, double y0, double g0, double y1, doub
 double SectionScanner::warm_root(int c, double y0, double g0, double y1, double g1, double lo, double hi) {
   auto f = [this, c](double yy) { return margin(c, yy); };
   const double ym = 0.5 * (lo + hi), fm = f(ym);
-  const bool up = (fm >= 0.0) == (g0 >= 0.0);  // the root lies above ym
+  const bool up = (fm >= 0.0) == (g0 >= 0.0);                                         // the root lies above ym
   double ya = up ? ym : y0, fa = up ? fm : g0, yb = up ? y1 : ym, fb = up ? g1 : fm;  // ya < yb
   if (hi > lo) {
     const double yp = up ? ym + (hi - lo) : ym - (hi - lo);
     if (yp > ya && yp < yb) {
       const double fp = f(yp);
       const bool between = (fp >= 0.0) != (fm >= 0.0);  // the root lies between ym and yp
-      if (up == between) yb = yp, fb = fp;
-      else ya = yp, fa = fp;
+      if (up == between)
+        yb = yp, fb = fp;
+      else
+        ya = yp, fa = fp;
     }
   }
   return root(f, ya, fa, yb, fb);
@@ -341,6 +345,9 @@ void SectionScanner::record(const Pose& p, const PoseMechanics& pm) {
 }
 
 SectionGuess guess_section(const Section* a, const Section& m, const Section* b, double t) {
+  if (!a && !b) throw std::invalid_argument("guess_section: needs a or b besides m");
+  if (!a != !b && (t < 0.5) != (a != nullptr))
+    throw std::invalid_argument("guess_section: a one-sided guess lies between m and the section given");
   SectionGuess g;
   g.intervals = m.intervals;  // the structure (the bounding constraints) they share
   auto end = [](const Section& s, std::size_t k, bool lo) { return lo ? s.intervals[k].lo : s.intervals[k].hi; };
@@ -394,6 +401,8 @@ std::optional<double> SectionScanner::find_end(int c, bool lo, double y_guess, d
 std::optional<std::vector<Interval>> SectionScanner::predicted_intervals(double theta, const SectionGuess& guess) {
   theta_ = theta;
   if (!(tol_ > 0.0)) tol_ = kYTolRel * (lim_.y_max - lim_.y_min);
+  if (guess.spread.size() != 2 * guess.intervals.size())
+    throw std::invalid_argument("predicted_intervals: a guess needs a spread for each end");
   std::vector<Interval> out = guess.intervals;
   const std::size_t n_ends = 2 * out.size();
   auto end_at = [&](std::size_t k) -> double& { return k % 2 == 0 ? out[k / 2].lo : out[k / 2].hi; };

@@ -33,8 +33,9 @@ struct Section {
   double xy = 0.0;   // sec²θ Σ ∫ |y − d| dy over the intervals [m²/rad]
   std::vector<Interval> intervals;
   // Every boundary root the scan refined, with its constraint (0–7): the ends of the
-  // intervals and the roots that later constraints cut away. They warm-start the roots of
-  // the sections scanned next to this one (SectionScanner::bracket_root).
+  // intervals and the roots that later constraints cut away (a predicted section holds only
+  // its ends). They warm-start the roots of the sections scanned next to this one
+  // (SectionScanner::bracket_root).
   std::vector<std::pair<double, int>> roots;
 };
 
@@ -43,7 +44,7 @@ struct Section {
 // panel's ends puts it, and the scale of that prediction's error per end [m].
 struct SectionGuess {
   std::vector<Interval> intervals;
-  std::vector<double> spread;  // 2 per interval: lo, hi
+  std::vector<double> spread;  // 2 per interval: lo, hi (predicted_intervals throws otherwise)
 };
 
 // The guess at θ_a + t·h, t = 1/4 or 3/4, from the sections a, m, b at θ_a, θ_a + h/2,
@@ -51,7 +52,9 @@ struct SectionGuess {
 // quadratic through them, and its spread its distance from the straight line through the
 // two nearest, |y_a − 2 y_m + y_b|/8. With one of a, b null (the far one, whose structure
 // differs), each end is the straight line through the two, and its spread a quarter of
-// their difference: the size of the step from the nearer section, as a scale to search in.
+// their difference: the size of the step from the nearer section, as a scale to search in;
+// then t must put the guess between m and the one given (t < 1/2 with a, t > 1/2 with b).
+// Throws std::invalid_argument when both are null or t is on the wrong side.
 SectionGuess guess_section(const Section* a, const Section& m, const Section* b, double t);
 
 // The sections either side of one about to be scanned on the grid (either may be null):
@@ -67,7 +70,8 @@ struct Neighbours {
 // zero between nodes is minimised (golden section) to catch thin islands that no grid
 // node hits (e.g. where l_2(y) dips just below l_min). The feasible set is the
 // intersection of the eight constraint sets. Every feasible pose it meets (grid nodes and
-// interval ends) is recorded into the accumulator: min f_J, the extremes, the observer.
+// interval ends; the ends and midpoints of a predicted section) is recorded into the
+// accumulator: min f_J, the extremes, the observer.
 class SectionScanner {
  public:
   // The references must outlive the scanner; acc is the accumulator the poses count into.
@@ -111,15 +115,15 @@ class SectionScanner {
   WorkspaceResult* acc_;
   const FeasibleObserver* observer_;
   double theta_ = 0.0, tol_ = 0.0;
-  Neighbours near_;                         // of the section being scanned
+  Neighbours near_;                            // of the section being scanned
   std::vector<std::pair<double, int>> roots_;  // the roots it refined (Section::roots)
   // Buffers of intervals() and constraint_set(), kept so a section allocates nothing.
   std::vector<double> ys_, set_roots_;
   std::vector<Margins> g_;
   std::vector<Interval> feasible_, set_, next_;
   std::vector<std::pair<Pose, PoseMechanics>> pending_;  // a prediction's samples, until it holds
-  std::vector<PoseMechanics> nodes_;  // the section's nodes (parallel to its ys), reused
-  PoseScratch scratch_;               // the trigonometry and coil sums of the section's θ (spring.hpp)
+  std::vector<PoseMechanics> nodes_;                     // the section's nodes (parallel to its ys), reused
+  PoseScratch scratch_;  // the trigonometry and coil sums of the section's θ (spring.hpp)
 };
 
 }  // namespace springopt::detail

@@ -46,8 +46,6 @@ CoilFrame coil_frame(int k, double n, Pose pose) {
   return coil_frame(k, n, pose, std::sin(pose.theta), std::sin(coil_angle(k, n, pose.theta)));
 }
 
-// Pitch per radian of α: s = p/(2π), p = arc length / n = y θ / (n sin θ). `sin_theta` is sin θ
-// (unused below kStraightTheta).
 // θ / sin θ: the arc length of the spring's axis per unit height y (its Taylor form
 // 1 + θ²/6 below kStraightTheta). `sin_theta` is sin θ (unused below kStraightTheta).
 double straight_ratio(double t, double sin_theta) {
@@ -57,6 +55,8 @@ double straight_ratio(double t, double sin_theta) {
 // The pitch from the ratio above: y · ratio / (2π n).
 double pitch_of_ratio(double n, double y, double ratio) { return y * ratio / (2.0 * kPi * n); }
 
+// Pitch per radian of α: s = p/(2π), p = arc length / n = y θ / (n sin θ). `sin_theta` is sin θ
+// (unused below kStraightTheta).
 double pitch_per_radian(double n, Pose pose, double sin_theta) {
   return pitch_of_ratio(n, pose.y, straight_ratio(pose.theta, sin_theta));
 }

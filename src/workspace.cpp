@@ -69,7 +69,9 @@ class ThetaIntegrator {
     // A new section between two sections of one structure is predicted from them
     // (WorkspaceOptions::predicted_sections): from the quadratic through the panel's three
     // sections when all three share it, else from the straight line through the two. An
-    // empty structure is scanned on the grid, since nothing would catch an island opening.
+    // empty structure is scanned on the grid: a prediction checks only its intervals' ends
+    // and midpoints, so it would never see an island opening (nor does it see one opening in
+    // a gap between intervals; docs/MODEL.md §6).
     const bool left = predict_ && !fm.intervals.empty() && same_structure(fa, fm);
     const bool right = predict_ && !fm.intervals.empty() && same_structure(fm, fb);
     const SectionGuess gl = left ? guess_section(&fa, fm, right ? &fb : nullptr, 0.25) : SectionGuess{};

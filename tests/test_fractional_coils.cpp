@@ -91,6 +91,24 @@ TEST(FractionalCoils, IntegerNReproducesTheFormerPaperDesignFiguresBitForBit) {
   EXPECT_EQ(w.feasible_samples, 2120);
 }
 
+TEST(FractionalCoils, TheEngineBeforePredictedSectionsIsKeptBitForBit) {
+  // REGRESSION SNAPSHOT: the figures of the test above as they were before issue 13's
+  // predicted sections (commit b6c47b1). WorkspaceOptions::predicted_sections = false is
+  // documented as that engine, bit for bit (the benchmarks' reference path); this pins it.
+  const Spring s = paper_spring(10, 4, 0.015, 0.0015);
+  WorkspaceOptions grid;
+  grid.predicted_sections = false;
+  WorkspaceLoads loads;
+  const WorkspaceResult w = analyse_workspace(paper_joint(), s, paper_limits(), {}, grid, make_loads_observer(s, &loads));
+  EXPECT_EQ(w.A_w, 0x1.3fdf3acc356d3p-5);
+  EXPECT_EQ(w.min_fJ, 0x1.d7d9a3645d8c3p+30);
+  EXPECT_EQ(w.A_xy, 0x1.e345bcda84d9ap-10);
+  EXPECT_EQ(loads.max_stress.tau_eq, 0x1.9cd557d0d38f9p+28);
+  EXPECT_EQ(w.feasible_samples, 4670);
+  EXPECT_EQ(w.poses_evaluated, 20782);
+  EXPECT_EQ(w.sections_predicted, 0);
+}
+
 TEST(FractionalCoils, CoilCountAndSpans) {
   const double two_pi = 2.0 * M_PI;
   EXPECT_EQ(coil_count(10.0), 10);

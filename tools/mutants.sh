@@ -96,7 +96,7 @@ EOF
 # kill a mutant; it is left out, as it takes minutes and its 10 s hang limit misfires on a
 # loaded machine.
 skip="Hostile.*"
-quick="Spring.*:FractionalCoils.*:Joint.*:StiffnessIndex.*:Oracle.*:BeamFE.*:Workspace.*:WorkspaceStats.*:Select.*:ParseSelection.*:Dominates.*:NonDominatedFront.*:NonDominatedRanks.*:CrowdingDistance.*:SearchRules.*:Manufacturing.*:Figure*"
+quick="Spring.*:FractionalCoils.*:Joint.*:StiffnessIndex.*:Oracle.*:BeamFE.*:Workspace.*:SectionPrediction.*:CheaperPoses.*:WorkspaceStats.*:Select.*:ParseSelection.*:Dominates.*:NonDominatedFront.*:NonDominatedRanks.*:CrowdingDistance.*:SearchRules.*:Manufacturing.*:Figure*"
 
 # One test program from the library objects, `$1` replacing its unmutated twin.
 link() {

@@ -61,12 +61,13 @@ struct WorkspaceOptions {
   /// inner-side length, ...) is then ≥ the full one and a maximum ≤. A_w is the
   /// trapezoid over the sections, its error the monotone bound Σ h·|Δf|/2.
   bool coarse = false;
-  /// A refined section whose panel's three sections share one structure (the same
-  /// intervals, each end bounded by the same constraint) is found without the y grid: each
-  /// end from the quadratic through the panel's ends, bracketed outward and refined as a
-  /// root of its bounding constraint; then every end and interval midpoint must satisfy all
-  /// eight constraints, with no singular pose between them, or the section is scanned on
-  /// the grid after all (docs/PERFORMANCE.md, "Predicted sections"). The initial panels'
+  /// A refined section between two sections of one structure (the same intervals, each end
+  /// bounded by the same constraint) is found without the y grid: each end from the
+  /// quadratic through the panel's three sections (or the straight line through the two),
+  /// bracketed outward and refined as a root of its bounding constraint; then every end and
+  /// interval midpoint must satisfy all eight constraints, with the same sign of det A at
+  /// the three, or the section is scanned on the grid after all (docs/PERFORMANCE.md,
+  /// "Predicted sections"). It does not look into the gaps between intervals. The initial panels'
   /// midpoints are predicted alike from the panels' ends. A section still scanned on the
   /// grid starts each root from its neighbours' roots of the same constraint. false: the grid
   /// in every section and cold roots, the engine before (the benchmarks' reference path).
