@@ -58,6 +58,15 @@ void intersect(const std::vector<Interval>& a, const std::vector<Interval>& b, s
   }
 }
 
+// Every margin ≥ 0: a feasible pose (written so that a NaN fails).
+bool all_feasible(const Margins& m) {
+  return std::all_of(m.begin(), m.end(), [](double v) { return v >= 0.0; });
+}
+
+// End k of a list of intervals: k = 2i is interval i's lo, 2i + 1 its hi.
+double& end_of(std::vector<Interval>& v, std::size_t k) { return k % 2 == 0 ? v[k / 2].lo : v[k / 2].hi; }
+double end_of(const std::vector<Interval>& v, std::size_t k) { return k % 2 == 0 ? v[k / 2].lo : v[k / 2].hi; }
+
 }  // namespace
 
 std::vector<Interval> SectionScanner::intervals(double theta, Neighbours near) {
@@ -65,7 +74,6 @@ std::vector<Interval> SectionScanner::intervals(double theta, Neighbours near) {
   near_ = near;
   roots_.clear();
   const double h = (lim_.y_max - lim_.y_min) / ny_;
-  if (!(tol_ > 0.0)) tol_ = kYTolRel * (lim_.y_max - lim_.y_min);
   std::vector<double>& ys = ys_;  // buffers kept from section to section
   std::vector<Margins>& g = g_;
   ys.clear();
@@ -111,8 +119,8 @@ std::vector<Interval> SectionScanner::intervals(double theta, Neighbours near) {
     record(iv.lo);
     record(iv.hi);
   }
-  for (size_t i = 0; i < ys.size(); ++i)  // all_of, not min_element: NaN compares false
-    if (std::all_of(g[i].begin(), g[i].end(), [](double v) { return v >= 0.0; })) {
+  for (size_t i = 0; i < ys.size(); ++i)
+    if (all_feasible(g[i])) {
       add_joint_stiffness(j_, Pose{ys[i], theta}, &nodes_[i], scratch_);
       record(Pose{ys[i], theta}, nodes_[i]);
     }
@@ -125,15 +133,16 @@ Section SectionScanner::section(double theta, const SectionGuess* guess, Neighbo
   Section sec;
   std::optional<std::vector<Interval>> predicted;
   if (guess) predicted = predicted_intervals(theta, *guess);
-  if (predicted) ++acc_->sections_predicted;
-  if (guess && !predicted) ++acc_->predictions_failed;
-  sec.intervals = predicted ? std::move(*predicted) : intervals(theta, near);
-  if (predicted) {  // its roots are its ends
-    for (const Interval& iv : sec.intervals) {
+  if (predicted) {
+    ++acc_->sections_predicted;
+    sec.intervals = std::move(*predicted);
+    for (const Interval& iv : sec.intervals) {  // its roots are its ends
       if (iv.lo_by >= 0) sec.roots.emplace_back(iv.lo, iv.lo_by);
       if (iv.hi_by >= 0) sec.roots.emplace_back(iv.hi, iv.hi_by);
     }
   } else {
+    if (guess) ++acc_->predictions_failed;
+    sec.intervals = intervals(theta, near);
     sec.roots = roots_;
   }
   const double c = std::cos(theta);
@@ -350,20 +359,18 @@ SectionGuess guess_section(const Section* a, const Section& m, const Section* b,
     throw std::invalid_argument("guess_section: a one-sided guess lies between m and the section given");
   SectionGuess g;
   g.intervals = m.intervals;  // the structure (the bounding constraints) they share
-  auto end = [](const Section& s, std::size_t k, bool lo) { return lo ? s.intervals[k].lo : s.intervals[k].hi; };
   for (std::size_t k = 0; k < 2 * m.intervals.size(); ++k) {
-    const bool lo = k % 2 == 0;
     double y, spread;
     if (a && b) {  // Lagrange weights of the nodes 0, 1/2, 1 at t
-      const double ya = end(*a, k / 2, lo), ym = end(m, k / 2, lo), yb = end(*b, k / 2, lo);
+      const double ya = end_of(a->intervals, k), ym = end_of(m.intervals, k), yb = end_of(b->intervals, k);
       y = 2.0 * (t - 0.5) * (t - 1.0) * ya - 4.0 * t * (t - 1.0) * ym + 2.0 * t * (t - 0.5) * yb;
       spread = std::abs(ya - 2.0 * ym + yb) / 8.0;
     } else {  // the line through m and the one given, halfway between them
-      const double yo = end(a ? *a : *b, k / 2, lo), ym = end(m, k / 2, lo);
+      const double yo = end_of((a ? a : b)->intervals, k), ym = end_of(m.intervals, k);
       y = 0.5 * (yo + ym);
       spread = 0.25 * std::abs(yo - ym);
     }
-    (lo ? g.intervals[k / 2].lo : g.intervals[k / 2].hi) = y;
+    end_of(g.intervals, k) = y;
     g.spread.push_back(spread);
   }
   return g;
@@ -400,29 +407,27 @@ std::optional<double> SectionScanner::find_end(int c, bool lo, double y_guess, d
 // whole section holds; else none, and nullopt.
 std::optional<std::vector<Interval>> SectionScanner::predicted_intervals(double theta, const SectionGuess& guess) {
   theta_ = theta;
-  if (!(tol_ > 0.0)) tol_ = kYTolRel * (lim_.y_max - lim_.y_min);
   if (guess.spread.size() != 2 * guess.intervals.size())
     throw std::invalid_argument("predicted_intervals: a guess needs a spread for each end");
   std::vector<Interval> out = guess.intervals;
   const std::size_t n_ends = 2 * out.size();
-  auto end_at = [&](std::size_t k) -> double& { return k % 2 == 0 ? out[k / 2].lo : out[k / 2].hi; };
   auto by_at = [&](std::size_t k) { return k % 2 == 0 ? out[k / 2].lo_by : out[k / 2].hi_by; };
   for (std::size_t k = 0; k < n_ends; ++k) {
     const bool lo = k % 2 == 0;
     const int by = by_at(k);
     if (by < 0) {  // the domain edge: only the first end or the last can be there
       if (k != 0 && k + 1 != n_ends) return std::nullopt;
-      end_at(k) = lo ? lim_.y_min : lim_.y_max;
+      end_of(out, k) = lo ? lim_.y_min : lim_.y_max;
       continue;
     }
-    const double below = k == 0 ? lim_.y_min : end_at(k - 1);
-    const double above = k + 1 == n_ends ? lim_.y_max : end_at(k + 1);  // the next end's guess
-    const std::optional<double> y = find_end(by, lo, end_at(k), guess.spread[k], below, above);
+    const double below = k == 0 ? lim_.y_min : end_of(out, k - 1);
+    const double above = k + 1 == n_ends ? lim_.y_max : end_of(out, k + 1);  // the next end's guess
+    const std::optional<double> y = find_end(by, lo, end_of(out, k), guess.spread[k], below, above);
     if (!y) return std::nullopt;
-    end_at(k) = *y;
+    end_of(out, k) = *y;
   }
   for (std::size_t k = 1; k < n_ends; ++k)
-    if (!(end_at(k) > end_at(k - 1))) return std::nullopt;
+    if (!(end_of(out, k) > end_of(out, k - 1))) return std::nullopt;
   pending_.clear();
   for (const Interval& iv : out) {
     int det_sign = 0;
@@ -430,8 +435,7 @@ std::optional<std::vector<Interval>> SectionScanner::predicted_intervals(double 
       const Pose p{y, theta};
       PoseMechanics pm = evaluate_pose(j_, s_, so_, p, false, scratch_);
       ++acc_->poses_evaluated;
-      const Margins m = margins(lim_, pm);
-      if (!std::all_of(m.begin(), m.end(), [](double v) { return v >= 0.0; })) return std::nullopt;
+      if (!all_feasible(margins(lim_, pm))) return std::nullopt;
       const int sign = pm.kin.A.determinant() >= 0.0 ? 1 : -1;
       if (det_sign != 0 && sign != det_sign) return std::nullopt;
       det_sign = sign;

@@ -77,7 +77,14 @@ class SectionScanner {
   // The references must outlive the scanner; acc is the accumulator the poses count into.
   SectionScanner(const Joint& j, const Spring& s, const Limits& lim, const SpringOptions& so, int ny,
                  WorkspaceResult* acc, const FeasibleObserver* observer = nullptr)
-      : j_(j), s_(s), lim_(lim), so_(so), ny_(ny), acc_(acc), observer_(observer) {}
+      : j_(j),
+        s_(s),
+        lim_(lim),
+        so_(so),
+        ny_(ny),
+        acc_(acc),
+        observer_(observer),
+        tol_(kYTolRel * (lim.y_max - lim.y_min)) {}
 
   // Tolerance of the boundary roots [m]; nominal kYTolRel of the y range until set.
   void set_root_tol(double t) { tol_ = t; }
@@ -114,7 +121,8 @@ class SectionScanner {
   int ny_;
   WorkspaceResult* acc_;
   const FeasibleObserver* observer_;
-  double theta_ = 0.0, tol_ = 0.0;
+  double theta_ = 0.0;
+  double tol_;                                 // set_root_tol
   Neighbours near_;                            // of the section being scanned
   std::vector<std::pair<double, int>> roots_;  // the roots it refined (Section::roots)
   // Buffers of intervals() and constraint_set(), kept so a section allocates nothing.

@@ -44,6 +44,25 @@ bool same_structure(const Section& a, const Section& b) {
   return true;
 }
 
+// The guess of the new section halfway between p and q, two neighbouring sections (q after p)
+// of one non-empty structure, with the section before p and the one after q where they are
+// known: the quadratic through p, q and whichever of those shares the structure (before
+// first), else the straight line through p and q. False, and no guess, where p and q differ
+// or are empty: the new section is then scanned on the grid (a prediction checks only its
+// intervals' ends and midpoints, so it would never see an island opening, nor one opening
+// in a gap between intervals; docs/MODEL.md §6).
+bool guess_between(const Section* before, const Section& p, const Section& q, const Section* after,
+                   SectionGuess* g) {
+  if (p.intervals.empty() || !same_structure(p, q)) return false;
+  if (before && same_structure(*before, p))
+    *g = guess_section(before, p, &q, 0.75);
+  else if (after && same_structure(q, *after))
+    *g = guess_section(&p, q, after, 0.25);
+  else
+    *g = guess_section(&p, q, nullptr, 0.25);
+  return true;
+}
+
 // Adaptive Simpson over θ for both section integrands. The error of a panel is taken as
 // |S_2 − S_1| itself, not a Richardson fraction of it: sections have kinks where the
 // active constraint changes and square-root behaviour where an island opens, so the
@@ -67,15 +86,10 @@ class ThetaIntegrator {
     reserved_ -= 2;  // this panel's two sections, reserved by its parent or by start()
     const double m = 0.5 * (a + b);
     // A new section between two sections of one structure is predicted from them
-    // (WorkspaceOptions::predicted_sections): from the quadratic through the panel's three
-    // sections when all three share it, else from the straight line through the two. An
-    // empty structure is scanned on the grid: a prediction checks only its intervals' ends
-    // and midpoints, so it would never see an island opening (nor does it see one opening in
-    // a gap between intervals; docs/MODEL.md §6).
-    const bool left = predict_ && !fm.intervals.empty() && same_structure(fa, fm);
-    const bool right = predict_ && !fm.intervals.empty() && same_structure(fm, fb);
-    const SectionGuess gl = left ? guess_section(&fa, fm, right ? &fb : nullptr, 0.25) : SectionGuess{};
-    const SectionGuess gr = right ? guess_section(left ? &fa : nullptr, fm, &fb, 0.75) : SectionGuess{};
+    // (WorkspaceOptions::predicted_sections, guess_between).
+    SectionGuess gl, gr;
+    const bool left = predict_ && guess_between(nullptr, fa, fm, &fb, &gl);
+    const bool right = predict_ && guess_between(&fa, fm, fb, nullptr, &gr);
     using Near = detail::Neighbours;  // warm-started roots go with predicted sections
     const Section fl = scan_.section(0.5 * (a + m), left ? &gl : nullptr, predict_ ? Near{&fa, &fm} : Near{});
     const Section fr = scan_.section(0.5 * (m + b), right ? &gr : nullptr, predict_ ? Near{&fm, &fb} : Near{});
@@ -235,15 +249,10 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
   const double h = span / np;
   std::vector<Section> ends(np + 1), mids(np);
   // The panels' ends are scanned on the grid. A midpoint between two ends of one structure
-  // is predicted from them, as in the refinement: by the quadratic through three ends where
-  // the end before or after shares the structure too, else by the straight line.
+  // is predicted from them, as in the refinement (guess_between).
   auto mid_guess = [&](int i, SectionGuess* g) {
-    if (!wopt.predicted_sections || ends[i].intervals.empty() || !same_structure(ends[i], ends[i + 1])) return false;
-    if (i > 0 && same_structure(ends[i - 1], ends[i])) *g = guess_section(&ends[i - 1], ends[i], &ends[i + 1], 0.75);
-    else if (i + 2 <= np && same_structure(ends[i + 1], ends[i + 2]))
-      *g = guess_section(&ends[i], ends[i + 1], &ends[i + 2], 0.25);
-    else *g = guess_section(&ends[i], ends[i + 1], nullptr, 0.25);
-    return true;
+    return wopt.predicted_sections && guess_between(i > 0 ? &ends[i - 1] : nullptr, ends[i], ends[i + 1],
+                                                    i + 2 <= np ? &ends[i + 2] : nullptr, g);
   };
   auto initial_pass = [&] {
     // The ends are scanned cold, exactly as the coarse pass scans them (its sections are
