@@ -69,7 +69,6 @@ add_library(springopt_lib
   src/pareto.cpp
   src/pareto_metrics.cpp
   src/front_selection.cpp
-  src/nsga2_search.cpp
   src/selection.cpp
   src/parallel.cpp
   src/paths.cpp
@@ -78,6 +77,11 @@ add_library(springopt_lib
   src/search/select.cpp
   src/search/nlopt.cpp
   src/search/run.cpp
+  src/search/strategies.cpp
+  src/search/design_space.cpp
+  src/search/enumerate.cpp
+  src/search/staged.cpp
+  src/search/nsga2.cpp
   src/screen.cpp
   src/study.cpp
   src/summary.cpp
@@ -106,6 +110,7 @@ add_library(springopt_lib
   src/io/expect.cpp
   src/io/search_parse.cpp
   src/io/study.cpp
+  src/io/strategies.cpp
   src/io/documents.cpp
   src/io/problem_edit.cpp
 )

@@ -16,7 +16,7 @@ std::string lines(const Results& r, std::optional<double> wall_s) {
   std::ostringstream s;
   s.precision(6);
   s << "problem " << r.recorded.name << ": " << out.evaluations.size() << " designs evaluated ("
-    << io::name_of(io::kMethods, r.study.method);
+    << io::name_of(io::kMethods, r.study.method());
   if (wall_s) s << ", " << *wall_s << " s";
   s << ")\n";
   for (const StageOutcome& st : out.stages) {

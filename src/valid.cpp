@@ -131,11 +131,22 @@ bool NloptSpec::valid(std::string* why) const {
   return c.ok();
 }
 
+bool EnumerateSettings::valid(std::string*) const { return true; }
+
+bool StagedSettings::valid(std::string* why) const {
+  Rules c(why);
+  c.that(!stages.empty(), "stages", 0, "must hold at least one stage");
+  for (const Stage& st : stages) c.that(!st.vary.empty(), "stages", 0, "each stage must vary at least one variable");
+  return c.ok();
+}
+
 bool Nsga2Spec::valid(std::string* why) const {
   Rules c(why);
   c.that(population >= 8 && population <= 4096 && population % 4 == 0, "population", population,
          "must be a multiple of 4 in [8, 4096]")
       .in("max_evaluations", max_evaluations, 1, 1e7)
+      .that(max_evaluations >= population, "max_evaluations", max_evaluations,
+            "must be at least population (the initial population is evaluated whole)")
       .in("max_generations", max_generations, 1, 1e6)
       .that(cr >= 0.0 && cr < 1.0, "cr", cr, "must be in [0, 1)")
       .that(eta_c >= 1.0 && eta_c < 100.0, "eta_c", eta_c, "must be in [1, 100)")

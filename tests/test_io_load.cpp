@@ -41,11 +41,11 @@ TEST(IoLoad, LoadStudyReadsTheStudyParseSearchReads) {
     EXPECT_EQ(s.problem.document, p.document);
     EXPECT_EQ(s.problem.file, file);
     EXPECT_EQ(s.study->kind, again.kind);
-    EXPECT_EQ(s.study->method, again.method);
+    EXPECT_EQ(s.study->method(), again.method());
     EXPECT_EQ(s.study->space_source, again.space_source);
     EXPECT_EQ(expand(s.study->series).size(), expand(again.series).size());
     EXPECT_EQ(s.study->stock.size(), again.stock.size());
-    EXPECT_EQ(s.study->stages.size(), again.stages.size());
+    EXPECT_EQ(s.study->strategy.index(), again.strategy.index());
     EXPECT_EQ(s.study->objectives.size(), again.objectives.size());
     EXPECT_EQ(s.study->constraints.size(), again.constraints.size());
     EXPECT_EQ(to_json(s.study->selection), to_json(again.selection));

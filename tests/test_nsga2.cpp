@@ -23,6 +23,11 @@ using nlohmann::json;
 using springopt::testing::TempDir;
 
 namespace {
+// NSGA-II's per-generation history.
+std::vector<std::pair<int, int>> history_of(const SearchOutcome& out) {
+  const Nsga2Record* r = out.record_as<Nsga2Record>();
+  return r ? r->history : std::vector<std::pair<int, int>>{};
+}
 const std::string kProblems = std::string(SPRINGOPT_SOURCE_DIR) + "/problems";
 
 // 4 n × 3 materials × 3 R × 2 r = 72 designs, coarse model, A_w against fJ_mean.
@@ -62,7 +67,7 @@ TEST(Nsga2, SameSeedSameDesignsForAnyThreadCount) {
   EXPECT_EQ(keys(a), keys(b));
   EXPECT_EQ(keys(a), keys(c));
   EXPECT_EQ(a.pareto_front, b.pareto_front);
-  EXPECT_EQ(a.nsga2_history, b.nsga2_history);
+  EXPECT_EQ(history_of(a), history_of(b));
   json other = doc;
   other["search"]["nsga2"]["seed"] = 4;
   EXPECT_NE(keys(run(other, 1)), keys(a));  // the seed is used
@@ -70,18 +75,23 @@ TEST(Nsga2, SameSeedSameDesignsForAnyThreadCount) {
 
 TEST(Nsga2, StaysInTheBudgetEvaluatesEachDesignOnceAndOnlyCatalogueDesigns) {
   const SearchOutcome o = run(small_doc(), 0);
-  ASSERT_FALSE(o.nsga2_history.empty());
+  ASSERT_FALSE(history_of(o).empty());
   EXPECT_LE(o.evaluations.size(), 40u);
   const std::vector<std::string> k = keys(o);
   EXPECT_EQ(std::set<std::string>(k.begin(), k.end()).size(), k.size());  // unique
   // Fitness calls count repeats; unique evaluations do not.
-  EXPECT_GE(o.nsga2_history.back().second, o.nsga2_history.back().first);
+  EXPECT_GE(history_of(o).back().second, history_of(o).back().first);
   const std::set<int> n = {5, 10, 15, 20}, m = {1, 2, 4};
   const std::set<double> R = {0.015, 0.02, 0.025}, r = {0.001, 0.0015};
   for (const Evaluation& e : o.evaluations) {
     EXPECT_TRUE(n.count(e.design.n) && m.count(e.design.material) && R.count(e.design.R) && r.count(e.design.r))
         << design_key(e.design);
   }
+  // 72 designs and a budget of 40 with a population of 8: it stops for the budget, at the
+  // last generation that could not pass it (unique + population > 40 before the next).
+  ASSERT_TRUE(o.stop);
+  EXPECT_EQ(o.stop->reason, StopReason::budget) << o.stop->detail;
+  EXPECT_GT(o.evaluations.size() + 8, 40u);
   // The selection is the knee of the front of what was evaluated.
   ASSERT_TRUE(o.selected.has_value());
   EXPECT_TRUE(std::count(o.pareto_front.begin(), o.pareto_front.end(), *o.selected));
@@ -95,6 +105,44 @@ TEST(Nsga2, BadSettingsAreRefused) {
   doc = small_doc();
   doc["search"]["method"] = "enumerate";
   EXPECT_NE(springopt::testing::error_of([&] { run(doc, 1); }).find("/search/nsga2"), std::string::npos);
+}
+
+// Issue 30, item 3: a budget below the population is an input error (the initial population
+// is evaluated whole, so the budget could not hold); the library refuses it too.
+TEST(Nsga2, ABudgetBelowThePopulationIsRefused) {
+  json doc = small_doc();
+  doc["search"]["nsga2"]["population"] = 16;
+  doc["search"]["nsga2"]["max_evaluations"] = 12;
+  EXPECT_NE(springopt::testing::error_of([&] { run(doc, 1); })
+                .find("/search/nsga2/max_evaluations: value 12: must be at least population (16): the initial "
+                      "population is evaluated whole"),
+            std::string::npos);
+  Nsga2Spec g;
+  g.population = 16;
+  g.max_evaluations = 12;
+  std::string why;
+  EXPECT_FALSE(g.valid(&why));
+  EXPECT_NE(why.find("max_evaluations: must be at least population"), std::string::npos) << why;
+  g.max_evaluations = 16;
+  EXPECT_TRUE(g.valid());
+}
+
+// A catalogue smaller than the budget: the search stops when every design was evaluated,
+// not after max_generations of cached fitness calls (issue 30: 10^6 generations ran).
+TEST(Nsga2, StopsWhenTheCatalogueIsExhausted) {
+  json doc = small_doc();
+  doc["search"]["space"]["series"] = {{"n", {5, 10}}, {"material", {4}}, {"R", {0.015, 0.02}}, {"r", {0.0015}}};
+  doc["search"]["nsga2"] = {{"population", 8}, {"max_evaluations", 1000}, {"max_generations", 1000000}, {"seed", 3}};
+  const SearchOutcome o = run(doc, 1);
+  ASSERT_TRUE(o.stop);
+  EXPECT_EQ(o.stop->reason, StopReason::exhausted) << o.stop->detail;
+  EXPECT_EQ(o.evaluations.size(), 4u);
+  // Every generation after the initial population but the last added no design: the run
+  // stopped at the first generation whose start found the catalogue whole.
+  const auto h = history_of(o);
+  ASSERT_GE(h.size(), 1u);
+  EXPECT_EQ(h.back().first, 4);
+  if (h.size() >= 2) EXPECT_LT(h[h.size() - 2].first, 4);
 }
 
 // Bad objective declarations through the CLI: exit code 2 and nothing written.
@@ -143,9 +191,12 @@ TEST(Nsga2, ItsResultsFileReadsBackWithTheWholeHistory) {
   const std::string cmd = std::string(SPRINGOPT_CLI) + " optimise " + file + " --out " + out + " --quiet >/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const SearchOutcome ran = run(doc, 1);  // the same seed gives the same run (first test)
-  ASSERT_GE(ran.nsga2_history.size(), 2u);
+  ASSERT_GE(history_of(ran).size(), 2u);
   const Results back = load_results(out);
-  EXPECT_EQ(back.outcome.nsga2_history, ran.nsga2_history);
+  EXPECT_EQ(history_of(back.outcome), history_of(ran));
+  ASSERT_TRUE(back.outcome.stop && ran.stop);  // why it stopped, read back as written
+  EXPECT_EQ(back.outcome.stop->reason, ran.stop->reason);
+  EXPECT_EQ(back.outcome.stop->detail, ran.stop->detail);
   EXPECT_EQ(to_json(back), read_json_file(out));  // and writes the same document again
   const std::string check = std::string(SPRINGOPT_CLI) + " check " + out + " --expect 'figure_range A_w 0 1' >/dev/null";
   EXPECT_EQ(std::system(check.c_str()), 0);
@@ -154,5 +205,9 @@ TEST(Nsga2, ItsResultsFileReadsBackWithTheWholeHistory) {
   bad["search"]["nsga2"]["history"].back()[1] = bad["search"]["nsga2"]["fitness_calls"].get<int>() - 1;
   const std::string bad_file = dir.write("bad.json", bad.dump(1));
   const std::string e = springopt::testing::error_of([&] { load_results(bad_file); });
-  EXPECT_NE(e.find("/search/nsga2/history/" + std::to_string(ran.nsga2_history.size() - 1)), std::string::npos) << e;
+  EXPECT_NE(e.find("/search/nsga2/history/" + std::to_string(history_of(ran).size() - 1)), std::string::npos) << e;
+  bad = read_json_file(out);
+  bad["search"]["stop"]["reason"] = "tired";
+  const std::string e2 = springopt::testing::error_of([&] { load_results(dir.write("bad2.json", bad.dump(1))); });
+  EXPECT_NE(e2.find("/search/stop/reason: value \"tired\": must be one of \"exhausted\", \"budget\""), std::string::npos) << e2;
 }

@@ -16,14 +16,14 @@ using namespace search_testing;
 TEST(ParseSearch, PaperStagedStudy) {
   const SearchSpec s = parse_search(load_problem(kProblems + "/zhang2020.json"));
   EXPECT_EQ(s.kind, SpaceKind::product);
-  EXPECT_EQ(s.method, Method::staged);
+  EXPECT_EQ(s.method(), Method::staged);
   EXPECT_EQ(s.space_source, kProblems + "/../catalogs/zhang2020-series.json");
   EXPECT_EQ(expand(s.series).size(), 1764u);
-  ASSERT_EQ(s.stages.size(), 2u);
-  EXPECT_EQ(s.stages[0].vary, (std::vector<std::string>{"n", "material"}));
-  EXPECT_EQ(s.stages[0].fixed, (std::map<std::string, double>{{"R", 0.02}, {"r", 0.0015}}));
-  EXPECT_EQ(s.stages[1].vary, (std::vector<std::string>{"R", "r"}));
-  EXPECT_TRUE(s.stages[1].fixed.empty());
+  ASSERT_EQ(s.settings<StagedSettings>().stages.size(), 2u);
+  EXPECT_EQ(s.settings<StagedSettings>().stages[0].vary, (std::vector<std::string>{"n", "material"}));
+  EXPECT_EQ(s.settings<StagedSettings>().stages[0].fixed, (std::map<std::string, double>{{"R", 0.02}, {"r", 0.0015}}));
+  EXPECT_EQ(s.settings<StagedSettings>().stages[1].vary, (std::vector<std::string>{"R", "r"}));
+  EXPECT_TRUE(s.settings<StagedSettings>().stages[1].fixed.empty());
   ASSERT_EQ(s.objectives.size(), 2u);
   EXPECT_EQ(s.objectives[0].figure, "A_w");
   EXPECT_EQ(s.objectives[1].figure, "min_fJ");
@@ -39,15 +39,15 @@ TEST(ParseSearch, PaperStagedStudy) {
 TEST(ParseSearch, FullEnumeration) {
   const SearchSpec s = parse_search(load_problem(kProblems + "/zhang2020-full.json"));
   EXPECT_EQ(s.kind, SpaceKind::product);
-  EXPECT_EQ(s.method, Method::enumerate);
-  EXPECT_TRUE(s.stages.empty());
+  EXPECT_EQ(s.method(), Method::enumerate);
+  EXPECT_TRUE(std::holds_alternative<EnumerateSettings>(s.strategy));
   EXPECT_EQ(expand(s.series).size(), 1764u);
 }
 
 TEST(ParseSearch, ExampleStock) {
   const SearchSpec s = parse_search(load_problem(kProblems + "/example-stock.json"));
   EXPECT_EQ(s.kind, SpaceKind::stock);
-  EXPECT_EQ(s.method, Method::enumerate);
+  EXPECT_EQ(s.method(), Method::enumerate);
   EXPECT_EQ(s.space_source, kProblems + "/../catalogs/example-stock.csv");
   EXPECT_EQ(s.stock.size(), 14u);
   // The problem's own constraint, then the three default check constraints.
@@ -69,7 +69,7 @@ TEST(ParseSearch, ExampleStock) {
 TEST(ParseSearch, ExampleContinuous) {
   const SearchSpec s = parse_search(load_problem(kProblems + "/example-continuous.json"));
   EXPECT_EQ(s.kind, SpaceKind::continuous);
-  EXPECT_EQ(s.method, Method::nlopt);
+  EXPECT_EQ(s.method(), Method::nlopt);
   EXPECT_EQ(s.continuous.materials, (std::vector<int>{4}));
   EXPECT_EQ(s.continuous.n_lo, 5.0);
   EXPECT_EQ(s.continuous.n_hi, 25.0);
@@ -79,11 +79,11 @@ TEST(ParseSearch, ExampleContinuous) {
   EXPECT_EQ(s.continuous.r_hi, 0.002);
   EXPECT_EQ(s.continuous.snap.n.size(), 7u);
   EXPECT_EQ(s.space_source, kProblems + "/../catalogs/zhang2020-series.json");
-  EXPECT_EQ(s.nlopt.global, "GN_DIRECT_L");
-  EXPECT_EQ(s.nlopt.local, "LN_COBYLA");
+  EXPECT_EQ(s.settings<NloptSpec>().global, "GN_DIRECT_L");
+  EXPECT_EQ(s.settings<NloptSpec>().local, "LN_COBYLA");
   // Small budgets: the example is meant to run in seconds.
-  EXPECT_LE(s.nlopt.max_evals_global, 50);
-  EXPECT_LE(s.nlopt.max_evals_local, 30);
+  EXPECT_LE(s.settings<NloptSpec>().max_evals_global, 50);
+  EXPECT_LE(s.settings<NloptSpec>().max_evals_local, 30);
 }
 
 TEST(ParseSearch, Defaults) {
@@ -93,7 +93,7 @@ TEST(ParseSearch, Defaults) {
   doc.erase("reference");
   doc["search"].erase("method");
   const SearchSpec s = spec_of(doc);
-  EXPECT_EQ(s.method, Method::enumerate);
+  EXPECT_EQ(s.method(), Method::enumerate);
   EXPECT_EQ(s.space_source, "inline");
   ASSERT_EQ(s.objectives.size(), 2u);
   EXPECT_EQ(s.objectives[0].figure, "A_w");
@@ -104,9 +104,8 @@ TEST(ParseSearch, Defaults) {
   // The paper's rule: larger A_w first (tied within the error estimates), then min_fJ.
   EXPECT_EQ(to_json(s.selection), to_json(parse_search(load_problem(kProblems + "/zhang2020.json")).selection));
   EXPECT_FALSE(s.reference.has_value());
-  const NloptSpec n;
-  EXPECT_EQ(s.nlopt.global, n.global);
-  EXPECT_EQ(s.nlopt.max_evals_global, n.max_evals_global);
+  // Enumeration's settings (none), not another strategy's.
+  EXPECT_TRUE(std::holds_alternative<EnumerateSettings>(s.strategy));
 }
 
 // ---- Bad search input: exact messages -----------------------------------------------------
@@ -313,8 +312,8 @@ TEST(ParseSearchErrors, Nlopt) {
                    W + "/search/nlopt/popsize: value 10: unknown key \"popsize\" (allowed: global, local, "
                        "max_evals_global, max_evals_local, xtol_rel)");
   // Accepted at the limits.
-  EXPECT_EQ(spec_with(doc, "/search/nlopt/max_evals_local", 100000).nlopt.max_evals_local, 100000);
-  EXPECT_EQ(spec_with(doc, "/search/nlopt/max_evals_global", 1).nlopt.max_evals_global, 1);
+  EXPECT_EQ(spec_with(doc, "/search/nlopt/max_evals_local", 100000).settings<NloptSpec>().max_evals_local, 100000);
+  EXPECT_EQ(spec_with(doc, "/search/nlopt/max_evals_global", 1).settings<NloptSpec>().max_evals_global, 1);
 }
 
 // ---- Parallel evaluation ------------------------------------------------------------------

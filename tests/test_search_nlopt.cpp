@@ -8,6 +8,12 @@
 
 namespace springopt {
 namespace {
+// The continuous search's per-material record.
+const std::vector<NloptOutcome>& nlopt_of(const SearchOutcome& out) {
+  static const std::vector<NloptOutcome> none;
+  const NloptRecord* r = out.record_as<NloptRecord>();
+  return r ? r->materials : none;
+}
 
 namespace fs = std::filesystem;
 using namespace search_testing;
@@ -30,10 +36,10 @@ TEST(NloptSearch, SnapsToEveryCombinationOfNeighboursInTheSeries) {
   const Problem p = problem_of(doc);
   const SearchSpec s = parse_search(p);
   SearchOutcome out = run_search(p, s, quiet());
-  ASSERT_EQ(out.nlopt.size(), 2u);
+  ASSERT_EQ(nlopt_of(out).size(), 2u);
   std::vector<std::size_t> all_snapped;
   for (std::size_t m = 0; m < 2; ++m) {
-    const NloptOutcome& no = out.nlopt[m];
+    const NloptOutcome& no = nlopt_of(out)[m];
     EXPECT_EQ(no.material, m == 0 ? 1 : 4);
     EXPECT_EQ(no.global_algorithm, "GN_DIRECT_L");
     EXPECT_EQ(no.local_algorithm, "LN_COBYLA");
@@ -95,8 +101,8 @@ TEST(NloptSearch, ConstraintsReachTheContinuousRunAndTheSnappedDesigns) {
   doc["constraints"] = {{{"figure", "A_w"}, {"op", "<="}, {"value", 0.035}}};
   const Problem p = problem_of(doc);
   const SearchOutcome out = run_search(p, parse_search(p), quiet());
-  ASSERT_EQ(out.nlopt.size(), 1u);
-  EXPECT_FALSE(out.nlopt[0].snapped.empty());
+  ASSERT_EQ(nlopt_of(out).size(), 1u);
+  EXPECT_FALSE(nlopt_of(out)[0].snapped.empty());
   for (std::size_t i = 0; i < out.evaluations.size(); ++i)
     EXPECT_EQ(out.admissible[i], figure(out.evaluations[i], "A_w") <= 0.035) << "design " << i;
   if (out.selected) EXPECT_TRUE(out.admissible[*out.selected]);
@@ -109,12 +115,12 @@ TEST(NloptSearch, TheShippedExampleWithSmallBudgets) {
   // passes the default checks, so they are switched off (the shipped budgets do reach one).
   p.checks.default_constraints = false;
   SearchSpec s = parse_search(p);
-  s.nlopt.max_evals_global = 4;
-  s.nlopt.max_evals_local = 3;
+  std::get<NloptSpec>(s.strategy).max_evals_global = 4;
+  std::get<NloptSpec>(s.strategy).max_evals_local = 3;
   const SearchOutcome out = run_search(p, s, quiet());
-  ASSERT_EQ(out.nlopt.size(), 1u);
-  EXPECT_EQ(out.nlopt[0].material, 4);
-  EXPECT_FALSE(out.nlopt[0].snapped.empty());
+  ASSERT_EQ(nlopt_of(out).size(), 1u);
+  EXPECT_EQ(nlopt_of(out)[0].material, 4);
+  EXPECT_FALSE(nlopt_of(out)[0].snapped.empty());
   EXPECT_TRUE(out.selected.has_value());
 }
 
@@ -184,10 +190,10 @@ json mostly_empty_doc(int global_evals, int local_evals) {
 TEST(NloptSearchKnownBugs, MinimisedObjectiveDoesNotPreferAnEmptyWorkspace) {
   const Problem p = problem_of(mostly_empty_doc(1, 1));
   const SearchOutcome out = run_search(p, parse_search(p), quiet());
-  ASSERT_EQ(out.nlopt.size(), 1u);
+  ASSERT_EQ(nlopt_of(out).size(), 1u);
   // The stored objective is oriented (negated when minimised): a positive force gives a
   // negative value; +1e300 means the optimum sits on an empty workspace.
-  EXPECT_LT(out.nlopt[0].objective, 0.0) << out.nlopt[0].objective;
+  EXPECT_LT(nlopt_of(out)[0].objective, 0.0) << nlopt_of(out)[0].objective;
 }
 
 // Bug 2: with objective values of +-1e300 COBYLA proposes a NaN point (floor(NaN) cast to

@@ -61,7 +61,9 @@ TEST(Results, JsonHasEveryDocumentedField) {
                                   {"method", "enumerate"},
                                   {"shard", {{"index", 0}, {"count", 1}}},
                                   {"detail", "full"},
-                                  {"designs_evaluated", 9}}));
+                                  {"designs_evaluated", 9},
+                                  // 8 designs enumerated (the 9th is the appended reference)
+                                  {"stop", {{"reason", "exhausted"}, {"detail", "every design of the space (8) was evaluated"}}}}));
   EXPECT_EQ(j.at("objectives"), json::parse(R"([{"figure": "A_w", "sense": "max"}, {"figure": "min_fJ", "sense": "max"}])"));
   EXPECT_EQ(j.at("constraints"),
             json::parse(R"([{"figure": "A_w", "op": ">=", "value": 0.0, "source": "/constraints/0", "default": false}])"));

@@ -33,6 +33,12 @@ inline constexpr EnumTable<Method, 4> kMethods{{{Method::enumerate, "enumerate"}
                                                 {Method::staged, "staged"},
                                                 {Method::nlopt, "nlopt"},
                                                 {Method::nsga2, "nsga2"}}};
+inline constexpr EnumTable<StopReason, 6> kStopReasons{{{StopReason::exhausted, "exhausted"},
+                                                       {StopReason::budget, "budget"},
+                                                       {StopReason::generations, "generations"},
+                                                       {StopReason::converged, "converged"},
+                                                       {StopReason::stalled, "stalled"},
+                                                       {StopReason::cancelled, "cancelled"}}};
 inline constexpr EnumTable<DxForm, 2> kDxForms{{{DxForm::paper, "paper"}, {DxForm::exact, "exact"}}};
 inline constexpr EnumTable<CoilIntegral, 2> kCoilIntegrals{
     {{CoilIntegral::closed_form, "closed_form"}, {CoilIntegral::gauss_legendre, "gauss_legendre"}}};

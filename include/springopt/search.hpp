@@ -10,6 +10,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "springopt/catalogue.hpp"
@@ -39,6 +41,7 @@ bool ties_on(const Criterion& c, const Evaluation& a, const Evaluation& b);
 // ---- Specification ---------------------------------------------------------------------
 
 enum class SpaceKind { product, stock, continuous };
+/// The strategies (docs/SEARCH.md), in the order of StrategySettings' alternatives.
 enum class Method { enumerate, staged, nlopt, nsga2 };
 
 /// Continuous bounds for NLopt; n is relaxed to a real (see docs/SEARCH.md), material
@@ -54,8 +57,21 @@ struct ContinuousSpace {
 /// the others are taken from `fixed`, else from the previous stage's selected design.
 struct Stage {
   std::string name;
-  std::vector<std::string> vary;         ///< subset of n, material, R, r
-  std::map<std::string, double> fixed;   ///< parameter → value
+  std::vector<std::string> vary;         ///< variables of the product space (DesignSpace): n, material, R, r[, H0]
+  std::map<std::string, double> fixed;   ///< variable → value
+};
+
+/// Enumeration has no settings: every design of the space (this shard's share).
+struct EnumerateSettings {
+  bool valid(std::string* why = nullptr) const;
+};
+
+/// The staged search's stages, run in order (≥ 1).
+struct StagedSettings {
+  std::vector<Stage> stages;
+  /// True when there is a stage and each varies at least one variable; else false with the
+  /// broken rule in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 struct NloptSpec {
@@ -73,7 +89,9 @@ struct NloptSpec {
 /// variables are catalogue indices (integers); children are snapped to the catalogue.
 struct Nsga2Spec {
   int population = 32;            ///< multiple of 4, >= 8
-  int max_evaluations = 300;      ///< unique evaluations never exceed this (a generation is not started that could)
+  /// Unique evaluations never exceed this (a generation is not started that could); at least
+  /// `population`, since the initial population is evaluated whole.
+  int max_evaluations = 300;
   int max_generations = 200;
   unsigned seed = 1;
   double cr = 0.95, eta_c = 10.0, m = 0.25, eta_m = 20.0;  ///< pagmo::nsga2 operators
@@ -102,23 +120,31 @@ struct FigureConstraint {
   bool is_default = false;
 };
 
+/// The strategy a search runs and its settings: alternative i is Method i.
+using StrategySettings = std::variant<EnumerateSettings, StagedSettings, NloptSpec, Nsga2Spec>;
+
 struct SearchSpec {
   SpaceKind kind = SpaceKind::product;
-  Method method = Method::enumerate;
+  StrategySettings strategy;        ///< the method and its settings (default: enumerate)
   Series series;                    ///< product space (and the values of staged searches)
   std::vector<StockItem> stock;     ///< stock space
   std::string space_source;         ///< the catalogue file, or "inline"
   ContinuousSpace continuous;
-  std::vector<Stage> stages;
-  NloptSpec nlopt;
-  Nsga2Spec nsga2;
   std::vector<Objective> objectives;          ///< for the Pareto front (≥ 1)
   std::vector<FigureConstraint> constraints;
   SelectionRule selection;
   std::optional<Design> reference;  ///< a design to report on (e.g. the paper's choice)
   std::string reference_label;
   int threads = 0;                  ///< 0 = all cores
+
+  Method method() const { return static_cast<Method>(strategy.index()); }
+  /// The settings of the spec's strategy; std::bad_variant_access for another strategy's.
+  template <class T>
+  const T& settings() const { return std::get<T>(strategy); }
 };
+
+/// The default settings of method m (alternative m of StrategySettings).
+StrategySettings default_settings(Method m);
 
 // Reading the study from a problem file: load_study and parse_search (io/load.hpp).
 
@@ -177,6 +203,34 @@ struct NloptOutcome {
   std::vector<std::size_t> snapped;         ///< catalogue neighbours evaluated exactly
 };
 
+/// The continuous search's record: one entry per material.
+struct NloptRecord {
+  std::vector<NloptOutcome> materials;
+};
+
+/// NSGA-II's record: per generation (and one for the initial population), (unique
+/// evaluations so far, fitness calls so far).
+struct Nsga2Record {
+  std::vector<std::pair<int, int>> history;
+};
+
+/// What a strategy records of its run beyond the evaluations and stages (none for
+/// enumeration and the staged search).
+using StrategyRecord = std::variant<std::monostate, NloptRecord, Nsga2Record>;
+
+/// Why a search stopped (docs/SEARCH.md, "Why a search stopped"), as Ceres'
+/// Solver::Summary::termination_type: exhausted (every design the strategy proposes was
+/// evaluated: the whole space, every stage, or, for NSGA-II, every design of the
+/// catalogue), budget (an evaluation budget: NSGA-II's max_evaluations, NLopt's
+/// max_evals_local), generations (NSGA-II's max_generations), converged (NLopt's local phase
+/// met its tolerance in every material), stalled (NLopt stopped on round-off or a failure),
+/// cancelled (RunOptions::cancel; such a run throws Cancelled and writes no results).
+enum class StopReason { exhausted, budget, generations, converged, stalled, cancelled };
+struct StopRecord {
+  StopReason reason = StopReason::exhausted;
+  std::string detail;  ///< one sentence with the counts ("40 of 40 unique evaluations")
+};
+
 struct SearchOutcome {
   std::vector<Evaluation> evaluations;   ///< every evaluated design, unique
   std::vector<bool> admissible;          ///< meets every constraint
@@ -189,14 +243,18 @@ struct SearchOutcome {
   std::vector<std::size_t> pareto_front;  ///< admissible, non-dominated (objectives)
   std::vector<int> pareto_rank;           ///< per evaluation; −1 if not admissible
   std::vector<double> crowding;           ///< per evaluation on its front; NaN if not admissible
-  std::vector<NloptOutcome> nlopt;
-  /// NSGA-II: per generation, (unique evaluations so far, fitness calls so far).
-  std::vector<std::pair<int, int>> nsga2_history;
+  StrategyRecord record;                  ///< the strategy's own record (NLopt, NSGA-II)
+  /// Why the search stopped; empty for a results file written before it was recorded.
+  std::optional<StopRecord> stop;
   double wall_s = 0.0;
   int threads = 1;
   /// RunOptions::screen: true, and how many designs kept their coarse evaluation.
   bool screened = false;
   std::size_t screened_out = 0;
+
+  /// The strategy's record if it is an R, else null.
+  template <class R>
+  const R* record_as() const { return std::get_if<R>(&record); }
 };
 
 /// Runs the search the spec declares. Shards (RunOptions) apply to enumeration only.

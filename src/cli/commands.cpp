@@ -167,7 +167,7 @@ int run_optimise(int argc, char** argv) {
   ro.progress = stderr_progress(a.flag("quiet"));
   ro.full_detail = a.flag("full-detail");
   ro.screen = a.flag("screen");
-  if (ro.screen && spec.method != Method::enumerate)
+  if (ro.screen && spec.method() != Method::enumerate)
     throw InputError("--screen: only an enumeration can be screened (the problem's /search/method is not \"enumerate\")");
   if (ro.screen && p.model.workspace.ntheta % kCoarseDivisor != 0)
     throw InputError(p.file + ": /model/workspace/ntheta: value " + std::to_string(p.model.workspace.ntheta) +
@@ -177,7 +177,7 @@ int run_optimise(int argc, char** argv) {
     const auto n = slash == std::string::npos ? std::nullopt : parse_integer(sh->substr(slash + 1), 1, kMaxShards);
     const auto k = n ? parse_integer(sh->substr(0, slash), 0, *n - 1) : std::nullopt;
     if (!k) throw InputError("--shard \"" + *sh + "\": must be K/N with decimal integers 0 <= K < N <= " + std::to_string(kMaxShards));
-    if (spec.method != Method::enumerate) throw InputError("--shard: only an enumeration can be sharded (the problem's /search/method is not \"enumerate\")");
+    if (spec.method() != Method::enumerate) throw InputError("--shard: only an enumeration can be sharded (the problem's /search/method is not \"enumerate\")");
     ro.shard_index = static_cast<int>(*k);
     ro.shard_count = static_cast<int>(*n);
   }

@@ -41,12 +41,16 @@ JsonObject::JsonObject(const nlohmann::json& j, std::string where, std::string p
 }
 
 void JsonObject::allow_only(std::initializer_list<const char*> allowed) const {
+  allow_only(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void JsonObject::allow_only(const std::vector<std::string>& allowed) const {
   for (auto it = j_.begin(); it != j_.end(); ++it) {
     bool ok = false;
-    for (const char* a : allowed) ok = ok || it.key() == a;
+    for (const std::string& a : allowed) ok = ok || it.key() == a;
     if (ok) continue;
     std::string list;
-    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
     throw InputError(input_error_message(where_, path_of(it.key().c_str()), it.value(),
                                          "unknown key \"" + it.key() + "\" (allowed: " + list + ")"));
   }

@@ -35,8 +35,8 @@ std::vector<int> shard_slots(const std::vector<Results>& parts) {
     if (k < 0 || k >= count || slot[k] >= 0)
       throw InputError(input_error_message(r.file, "/search/shard/index", json(k),
                                            k >= 0 && k < count ? "shard given twice (also " + parts[slot[k]].file + ")" : "out of range"));
-    if (r.study.method != Method::enumerate)
-      throw InputError(input_error_message(r.file, "/search/method", json(io::name_of(io::kMethods, r.study.method)),
+    if (r.study.method() != Method::enumerate)
+      throw InputError(input_error_message(r.file, "/search/method", json(io::name_of(io::kMethods, r.study.method())),
                                            "only enumerations are sharded"));
     slot[k] = static_cast<int>(i);
   }
@@ -114,6 +114,8 @@ Results merge(std::vector<Results> parts) {
   std::vector<std::size_t> all(total);
   for (std::size_t i = 0; i < total; ++i) all[i] = i;
   out.stages.push_back({"all", all, {}});
+  // As the one-process run records it (enumerate.cpp): the shards together evaluated the space.
+  out.stop = StopRecord{StopReason::exhausted, "every design of the space (" + std::to_string(total) + ") was evaluated"};
   rank_and_select(m.study, all, &out);
   m.reference = report_reference(*m.problem, m.study, &out);
   m.version = SPRINGOPT_VERSION;

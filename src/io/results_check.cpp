@@ -80,6 +80,13 @@ class Checker {
     if (u0 != unique || c0 != calls)
       fail(at + "/history/" + std::to_string(h.size() - 1), h.back(), "must equal the totals [unique_evaluations, fitness_calls]");
   }
+  // Why the search stopped (search.hpp StopRecord): a reason of the table and a text.
+  void stop(const json& st, const std::string& at) const {
+    const json& reason = member(st, at, "reason");
+    if (!reason.is_string() || !io::value_of(io::kStopReasons, reason.get<std::string>()))
+      fail(at + "/reason", reason, "must be one of " + io::quoted_names(io::kStopReasons));
+    string(st, at, "detail");
+  }
   void boolean(const json& o, const std::string& path, const char* key, bool optional = false) const {
     const json& v = member(o, path, key, optional);
     if (!(v.is_boolean() || (optional && v.is_null()))) fail(path + "/" + key, v, "must be true or false");
@@ -285,9 +292,10 @@ class Checker {
     const json& s = object(j, "", "search");
     string(s, "/search", "space");
     const json& method = member(s, "/search", "method");
-    if (method != "enumerate" && method != "staged" && method != "nlopt" && method != "nsga2")
-      fail("/search/method", method, "must be \"enumerate\", \"staged\", \"nlopt\" or \"nsga2\"");
+    if (!method.is_string() || !io::value_of(io::kMethods, method.get<std::string>()))
+      fail("/search/method", method, "must be one of " + io::quoted_names(io::kMethods));
     if (method == "nsga2" || s.contains("nsga2")) nsga2(object(s, "/search", "nsga2"), "/search/nsga2");
+    if (s.contains("stop")) stop(object(s, "/search", "stop"), "/search/stop");  // files since the stop record
     if (s.contains("threads")) integer(s, "/search", "threads", 0, 1 << 20);  // results/1 only
     const json& sh = object(s, "/search", "shard");
     const long long count = integer(sh, "/search/shard", "count", 1, 1 << 30);

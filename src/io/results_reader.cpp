@@ -11,6 +11,7 @@
 #include "springopt/io/selection.hpp"
 #include "springopt/io/values.hpp"
 #include "springopt/paths.hpp"
+#include "strategies.hpp"
 
 namespace springopt {
 namespace {
@@ -38,7 +39,7 @@ SearchSpec recorded_study(const json& j, const std::string& file) {
   SearchSpec s;
   const json& search = j.at("search");
   s.kind = enum_of(io::kSpaceKinds, search.at("space"), "/search/space");
-  s.method = enum_of(io::kMethods, search.at("method"), "/search/method");
+  s.strategy = default_settings(enum_of(io::kMethods, search.at("method"), "/search/method"));
   s.space_source = search.value("source", std::string());
   for (const json& o : j.value("objectives", json::array()))
     s.objectives.push_back({o.at("figure").get<std::string>(), o.value("sense", std::string("max")) == "max", std::nullopt});
@@ -116,22 +117,6 @@ StageOutcome stage_from_json(const json& st) {
   return so;
 }
 
-NloptOutcome nlopt_from_json(const json& n) {
-  NloptOutcome o;
-  o.material = n.at("material");
-  o.global_algorithm = n.at("global_algorithm");
-  o.local_algorithm = n.at("local_algorithm");
-  o.global_result = n.at("global_result");
-  o.local_result = n.at("local_result");
-  o.global_result_name = n.at("global_result_name");
-  o.local_result_name = n.at("local_result_name");
-  o.evaluations = n.at("evaluations");
-  const json& c = n.at("continuous_optimum");
-  o.n = c.at("n"), o.R = c.at("R"), o.r = c.at("r"), o.objective = c.at("objective");
-  o.snapped = n.at("snapped").get<std::vector<std::size_t>>();
-  return o;
-}
-
 void outcome_from_json(const json& j, Results* r) {
   SearchOutcome& out = r->outcome;
   for (const json& d : j.at("designs")) {
@@ -148,18 +133,10 @@ void outcome_from_json(const json& j, Results* r) {
   out.selected = brief_id(j.value("selected", json()));
   out.runner_up = brief_id(j.value("runner_up", json()));
   if (j.contains("selected") && j.at("selected").is_object()) out.explanation = j.at("selected").value("explanation", std::string());
-  if (j.contains("nlopt") && j.at("nlopt").is_array())
-    for (const json& n : j.at("nlopt")) out.nlopt.push_back(nlopt_from_json(n));
   const json& search = j.at("search");
-  if (search.contains("nsga2")) {
-    const json& g = search.at("nsga2");
-    if (g.contains("history")) {
-      for (const json& p : g.at("history")) out.nsga2_history.push_back({p.at(0).get<int>(), p.at(1).get<int>()});
-    } else {  // a file from before the history was written: the totals only, earlier generations (0, 0)
-      out.nsga2_history.assign(g.value("generations", std::size_t{0}), {0, 0});
-      out.nsga2_history.push_back({g.value("unique_evaluations", 0), g.value("fitness_calls", 0)});
-    }
-  }
+  // The strategy's record (io/strategies.hpp), by the method the file names.
+  if (const auto m = io::value_of(io::kMethods, search.value("method", std::string()))) io::strategy_io(*m).read(j, &out);
+  out.stop = io::stop_from_json(search);
   if (search.contains("screen")) {
     out.screened = true;
     out.screened_out = search.at("screen").value("designs_screened_out", std::size_t{0});

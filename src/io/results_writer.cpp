@@ -9,8 +9,8 @@
 #include "springopt/io/json_util.hpp"
 #include "springopt/io/results.hpp"
 #include "springopt/io/values.hpp"
-#include "springopt/nsga2_search.hpp"
 #include "springopt/reasons.hpp"
+#include "strategies.hpp"
 
 namespace springopt {
 namespace {
@@ -71,15 +71,6 @@ json stage_json(const StageOutcome& st) {
   return sj;
 }
 
-json nlopt_json(const NloptOutcome& n) {
-  return {{"material", n.material}, {"global_algorithm", n.global_algorithm},
-          {"local_algorithm", n.local_algorithm}, {"global_result", n.global_result},
-          {"global_result_name", n.global_result_name}, {"local_result", n.local_result},
-          {"local_result_name", n.local_result_name}, {"evaluations", n.evaluations},
-          {"continuous_optimum", {{"n", n.n}, {"R", n.R}, {"r", n.r}, {"objective", n.objective}}},
-          {"snapped", n.snapped}};
-}
-
 // A design the document needs in full detail whose row is compact where it came from:
 // the detail was not kept, and the writer must not invent it.
 void require_detail(const Results& r, const json& j, const std::vector<bool>& full) {
@@ -119,7 +110,7 @@ json results_head(const Results& r, std::vector<bool>* row_full) {
   j["model"] = to_json(r.model);
   j["search"] = {{"space", io::name_of(io::kSpaceKinds, s.kind)},
                  {"source", s.space_source},
-                 {"method", io::name_of(io::kMethods, s.method)},
+                 {"method", io::name_of(io::kMethods, s.method())},
                  {"shard", {{"index", r.shard_index}, {"count", r.shard_count}}},
                  {"detail", r.full_detail ? "full" : "compact"},
                  {"designs_evaluated", out.evaluations.size()}};
@@ -134,7 +125,7 @@ json results_head(const Results& r, std::vector<bool>* row_full) {
                               {"switch", "/checks/default_constraints"}};
   j["selection_rule"] = to_json(s.selection);
 
-  if (s.method == Method::nsga2) j["search"]["nsga2"] = nsga2_json(s, out);  // nsga2_search.hpp
+  if (out.stop) j["search"]["stop"] = io::stop_json(*out.stop);  // why the search stopped
   if (out.screened)  // screen, then refine (screen.hpp): only written for a screened run
     j["search"]["screen"] = {{"coarse_divisor", kCoarseDivisor}, {"designs_screened_out", out.screened_out}};
   j["checks_summary"] = checks_summary(out);
@@ -169,13 +160,8 @@ json results_head(const Results& r, std::vector<bool>* row_full) {
   } else {
     j["reference"] = nullptr;
   }
-  if (!out.nlopt.empty()) {
-    json nl = json::array();
-    for (const NloptOutcome& n : out.nlopt) nl.push_back(nlopt_json(n));
-    j["nlopt"] = nl;
-  } else {
-    j["nlopt"] = nullptr;
-  }
+  j["nlopt"] = nullptr;  // the continuous search's record; null for the other methods
+  io::strategy_io(s.method()).write(s, out, &j);  // the strategy's record (io/strategies.hpp)
   // Last, once every part that refers to designs by id is written: full detail for those
   // designs, a compact row for the others (compact_rows.hpp).
   const std::size_t n = out.evaluations.size();

@@ -10,10 +10,10 @@
 #include "springopt/io/catalogue.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/io/problem.hpp"
-#include "springopt/nsga2_search.hpp"
 #include "springopt/reasons.hpp"
 #include "springopt/paths.hpp"
 #include "springopt/io/values.hpp"
+#include "strategies.hpp"
 
 namespace springopt {
 namespace {
@@ -47,6 +47,35 @@ Series parse_series_ref(const JsonObject& o, const char* key, const std::string&
   return parse_series(v, o.where(), o.path_of(key));
 }
 
+std::vector<double> bounds_of(const JsonObject& o, const char* key);
+
+// A continuous box: materials, the bounds of n, R and r, and the series its optimum snaps to.
+void parse_box(const JsonObject& sp, const Problem& p, const std::string& base, SearchSpec* s) {
+  sp.allow_only({"kind", "materials", "n", "R", "r", "snap_series"});
+  s->kind = SpaceKind::continuous;
+  const nlohmann::json& mats = sp.at("materials");
+  if (!mats.is_array() || mats.empty()) sp.fail("materials", "must be a non-empty array of material ids");
+  for (const auto& m : mats) {
+    if (!m.is_number_integer() || !find_material(p.materials, m.get<int>()))
+      sp.fail("materials", "each entry must be a known material id");
+    s->continuous.materials.push_back(m.get<int>());
+  }
+  const auto n = bounds_of(sp, "n"), R = bounds_of(sp, "R"), r = bounds_of(sp, "r");
+  if (n[0] < 1.0) sp.fail("n", "lower bound must be >= 1 coil");
+  if (r[1] >= R[0]) sp.fail("r", "upper bound must be below the lower bound of R (wire radius < coil radius)");
+  // Every corner of the box must be a spring the bounds admit (bounds.hpp).
+  for (double nn : n)
+    for (double RR : R)
+      for (double rr : r)
+        if (const auto v = bounds::spring_violation(nn, RR, rr, p.free_height))
+          sp.fail(v.key.c_str(), "the corner n = " + std::to_string(nn) + ", R = " + std::to_string(RR) + ", r = " +
+                                     std::to_string(rr) + " breaks a bound: " + v.key + " " + v.rule);
+  s->continuous.n_lo = n[0], s->continuous.n_hi = n[1];
+  s->continuous.R_lo = R[0], s->continuous.R_hi = R[1];
+  s->continuous.r_lo = r[0], s->continuous.r_hi = r[1];
+  s->continuous.snap = parse_series_ref(sp, "snap_series", base, &s->space_source);
+}
+
 std::vector<double> bounds_of(const JsonObject& o, const char* key) {
   const nlohmann::json& v = o.at(key);
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
@@ -56,30 +85,50 @@ std::vector<double> bounds_of(const JsonObject& o, const char* key) {
   return {lo, hi};
 }
 
-Stage parse_stage(const JsonObject& o) {
-  o.allow_only({"name", "vary", "fixed"});
-  Stage st;
-  st.name = o.string("name");
-  const nlohmann::json& vary = o.at("vary");
-  static const std::set<std::string> params = {"n", "material", "R", "r"};
-  if (!vary.is_array() || vary.empty()) o.fail("vary", "must be a non-empty array of parameter names (n, material, R, r)");
-  for (const auto& v : vary) {
-    if (!v.is_string() || !params.count(v.get<std::string>()))
-      o.fail("vary", "each entry must be one of \"n\", \"material\", \"R\", \"r\"");
-    if (std::count(st.vary.begin(), st.vary.end(), v.get<std::string>()))
-      o.fail("vary", "lists " + v.get<std::string>() + " twice");
-    st.vary.push_back(v.get<std::string>());
+// /search/space: the product series, the stock list or the continuous box.
+void parse_space(const JsonObject& sp, const Problem& p, const std::string& base, SearchSpec* s) {
+  const std::string& where = p.file;
+  const std::string kind = sp.choice("kind", {"product", "stock", "continuous"}, "");
+  if (kind.empty()) sp.fail("kind", "required: \"product\", \"stock\" or \"continuous\"");
+  if (kind == "product") {
+    sp.allow_only({"kind", "series"});
+    s->kind = SpaceKind::product;
+    s->series = parse_series_ref(sp, "series", base, &s->space_source);
+    const std::vector<Design> all = expand(s->series);
+    check_materials(all, p.materials, s->space_source == "inline" ? where + ": /search/space/series" : s->space_source);
+  } else if (kind == "stock") {
+    sp.allow_only({"kind", "file", "columns", "delimiter", "decimal", "max_errors", "rate_tolerance"});
+    s->kind = SpaceKind::stock;
+    s->space_source = resolve_path(base, sp.string("file"));
+    if (!std::filesystem::is_regular_file(s->space_source))
+      sp.fail("file", "cannot open stock list " + s->space_source);
+    StockListOptions options = parse_stock_options(sp, base);
+    options.materials = &p.materials;
+    s->stock = load_stock_list(s->space_source, options);
+    check_materials(designs_of(s->stock), p.materials, s->space_source);
+  } else {
+    parse_box(sp, p, base, s);
   }
-  if (o.has("fixed")) {
-    const JsonObject f = o.object("fixed");
-    for (const char* k : {"n", "material", "R", "r"}) {
-      if (!f.has(k)) continue;
-      if (std::count(st.vary.begin(), st.vary.end(), k)) f.fail(k, "is also in /vary");
-      st.fixed[k] = (std::string(k) == "n" || std::string(k) == "material") ? f.integer(k) : f.positive(k);
-    }
-    f.allow_only({"n", "material", "R", "r"});
+}
+
+// /search/method and the strategy's settings (io/strategies.hpp): the method must search the
+// space's kind (the table of strategies), and only it may have its settings' key.
+void parse_strategy(const JsonObject& so, const Problem& p, SearchSpec* s) {
+  const Method m = io::read_enum(so, "method", io::kMethods, Method::enumerate);
+  const search_detail::Strategy& st = search_detail::strategy_of(m);
+  const std::string name = std::string("\"") + io::name_of(io::kMethods, m) + "\"";
+  if (std::find(st.spaces.begin(), st.spaces.end(), s->kind) == st.spaces.end()) {
+    const std::string continuous = search_detail::strategies_for(SpaceKind::continuous);
+    if (s->kind == SpaceKind::continuous || st.spaces == std::vector<SpaceKind>{SpaceKind::continuous})
+      so.fail("method", continuous + " goes with a continuous space, and a continuous space needs " + continuous);
+    so.fail("method", name + " needs a " + search_detail::space_names(st.spaces) + " space" +
+                          (m == Method::staged ? " (the series gives each stage's values)" : ""));
   }
-  return st;
+  for (const io::StrategyIo& other : io::strategy_ios())
+    if (other.method != m && *other.key && so.has(other.key))
+      so.fail(other.key, std::string("only a \"") + io::name_of(io::kMethods, other.method) + "\" search has " +
+                             (other.method == Method::staged ? "stages" : io::name_of(io::kMethods, other.method) + std::string(" settings")));
+  io::strategy_io(m).parse(so, p, s);
 }
 
 }  // namespace
@@ -91,78 +140,8 @@ SearchSpec parse_study(const nlohmann::json& doc, const Problem& p) {
   SearchSpec s;
   const JsonObject so = root.object("search");
   so.allow_only({"space", "method", "stages", "nlopt", "nsga2", "threads"});
-  const JsonObject sp = so.object("space");
-  const std::string kind = sp.choice("kind", {"product", "stock", "continuous"}, "");
-  if (kind.empty()) sp.fail("kind", "required: \"product\", \"stock\" or \"continuous\"");
-  if (kind == "product") {
-    sp.allow_only({"kind", "series"});
-    s.kind = SpaceKind::product;
-    s.series = parse_series_ref(sp, "series", base, &s.space_source);
-    const std::vector<Design> all = expand(s.series);
-    check_materials(all, p.materials, s.space_source == "inline" ? where + ": /search/space/series" : s.space_source);
-  } else if (kind == "stock") {
-    sp.allow_only({"kind", "file", "columns", "delimiter", "decimal", "max_errors", "rate_tolerance"});
-    s.kind = SpaceKind::stock;
-    s.space_source = resolve_path(base, sp.string("file"));
-    if (!std::filesystem::is_regular_file(s.space_source))
-      sp.fail("file", "cannot open stock list " + s.space_source);
-    StockListOptions options = parse_stock_options(sp, base);
-    options.materials = &p.materials;
-    s.stock = load_stock_list(s.space_source, options);
-    check_materials(designs_of(s.stock), p.materials, s.space_source);
-  } else {
-    sp.allow_only({"kind", "materials", "n", "R", "r", "snap_series"});
-    s.kind = SpaceKind::continuous;
-    const nlohmann::json& mats = sp.at("materials");
-    if (!mats.is_array() || mats.empty()) sp.fail("materials", "must be a non-empty array of material ids");
-    for (const auto& m : mats) {
-      if (!m.is_number_integer() || !find_material(p.materials, m.get<int>()))
-        sp.fail("materials", "each entry must be a known material id");
-      s.continuous.materials.push_back(m.get<int>());
-    }
-    const auto n = bounds_of(sp, "n"), R = bounds_of(sp, "R"), r = bounds_of(sp, "r");
-    if (n[0] < 1.0) sp.fail("n", "lower bound must be >= 1 coil");
-    if (r[1] >= R[0]) sp.fail("r", "upper bound must be below the lower bound of R (wire radius < coil radius)");
-    // Every corner of the box must be a spring the bounds admit (bounds.hpp).
-    for (double nn : n)
-      for (double RR : R)
-        for (double rr : r)
-          if (const auto v = bounds::spring_violation(nn, RR, rr, p.free_height))
-            sp.fail(v.key.c_str(), "the corner n = " + std::to_string(nn) + ", R = " + std::to_string(RR) + ", r = " +
-                                       std::to_string(rr) + " breaks a bound: " + v.key + " " + v.rule);
-    s.continuous.n_lo = n[0], s.continuous.n_hi = n[1];
-    s.continuous.R_lo = R[0], s.continuous.R_hi = R[1];
-    s.continuous.r_lo = r[0], s.continuous.r_hi = r[1];
-    s.continuous.snap = parse_series_ref(sp, "snap_series", base, &s.space_source);
-  }
-  s.method = io::read_enum(so, "method", io::kMethods, Method::enumerate);
-  parse_nsga2(so, &s);  // nsga2_search.hpp
-  if ((s.method == Method::nlopt) != (s.kind == SpaceKind::continuous))
-    so.fail("method", "\"nlopt\" goes with a continuous space, and a continuous space needs \"nlopt\"");
-  if (s.method == Method::staged) {
-    if (s.kind != SpaceKind::product) so.fail("method", "\"staged\" needs a product space (the series gives each stage's values)");
-    const nlohmann::json& stages = so.at("stages");
-    if (!stages.is_array() || stages.empty()) so.fail("stages", "must be a non-empty array of stages");
-    for (std::size_t i = 0; i < stages.size(); ++i)
-      s.stages.push_back(parse_stage(JsonObject(stages[i], where, "/search/stages/" + std::to_string(i))));
-  } else if (so.has("stages")) {
-    so.fail("stages", "only a \"staged\" search has stages");
-  }
-  if (so.has("nlopt")) {
-    const JsonObject no = so.object("nlopt");
-    no.allow_only({"global", "local", "max_evals_global", "max_evals_local", "xtol_rel"});
-    s.nlopt.global = no.string("global", s.nlopt.global);
-    s.nlopt.local = no.string("local", s.nlopt.local);
-    search_detail::check_nlopt_algorithm(s.nlopt.global, where + ": /search/nlopt/global");
-    search_detail::check_nlopt_algorithm(s.nlopt.local, where + ": /search/nlopt/local");
-    if (s.nlopt.global.rfind("GN_", 0) != 0) no.fail("global", "must be a global derivative-free method (GN_...)");
-    if (s.nlopt.local.rfind("LN_", 0) != 0) no.fail("local", "must be a local derivative-free method (LN_...)");
-    s.nlopt.max_evals_global = no.integer("max_evals_global", s.nlopt.max_evals_global);
-    s.nlopt.max_evals_local = no.integer("max_evals_local", s.nlopt.max_evals_local);
-    if (s.nlopt.max_evals_global < 1 || s.nlopt.max_evals_global > 100000) no.fail("max_evals_global", "must be in [1, 100000]");
-    if (s.nlopt.max_evals_local < 1 || s.nlopt.max_evals_local > 100000) no.fail("max_evals_local", "must be in [1, 100000]");
-    s.nlopt.xtol_rel = no.positive("xtol_rel", s.nlopt.xtol_rel);
-  }
+  parse_space(so.object("space"), p, base, &s);
+  parse_strategy(so, p, &s);
   s.threads = so.integer("threads", 0);
   if (s.threads < 0 || s.threads > 1024) so.fail("threads", "must be in [0, 1024] (0 = all cores)");
 

@@ -182,7 +182,7 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
       {"results written by", "springopt " + results.version},
       {"report written by", std::string("springopt ") + SPRINGOPT_VERSION + ", " + gp_version},
       {"model options", model_line(results.model).substr(7)},
-      {"search", std::string(io::name_of(io::kMethods, study.method)) + " over a " + io::name_of(io::kSpaceKinds, study.kind) +
+      {"search", std::string(io::name_of(io::kMethods, study.method())) + " over a " + io::name_of(io::kSpaceKinds, study.kind) +
                      " space (" + study.space_source + ")"},
       {"designs evaluated", std::to_string(rows.size())},
       {"design figures computed in", dd.problem_source ? *dd.problem_source : "— (no problem)"}};
@@ -333,10 +333,10 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
     }
   }
 
-  if (!outcome.nlopt.empty()) {
+  if (const NloptRecord* nr = outcome.record_as<NloptRecord>(); nr && !nr->materials.empty()) {
     h << "<h2 id=\"nlopt\">NLopt</h2>\n";
     std::vector<std::vector<std::string>> body;
-    for (const NloptOutcome& n : outcome.nlopt)
+    for (const NloptOutcome& n : nr->materials)
       body.push_back({std::to_string(n.material), n.global_algorithm + " → " + n.local_algorithm,
                       n.global_result_name + " / " + n.local_result_name, std::to_string(n.evaluations),
                       "n=" + fmt(n.n) + ", R=" + fmt(n.R) + ", r=" + fmt(n.r), fmt(n.objective)});

@@ -130,7 +130,7 @@ std::vector<Fig> stage_figures(const Results& results, const std::vector<Row>& r
     notes->push_back("Stage figures: omitted, the results have no stages.");
     return figs;
   }
-  const bool staged = results.study.method == Method::staged;
+  const bool staged = results.study.method() == Method::staged;
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const StageOutcome& st = stages[si];
     const std::vector<std::size_t>& members = st.members;

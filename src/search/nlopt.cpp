@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "internal.hpp"
+#include "springopt/design_space.hpp"
 #include "springopt/reasons.hpp"
 
 namespace springopt::search_detail {
@@ -64,16 +65,12 @@ const char* result_name(int r) {
 struct ContinuousModel {
   const Problem& p;
   const SearchSpec& s;
-  int material;
+  const DesignSpace& box;
+  std::size_t material;  ///< index into the box's materials
   int calls = 0;
 
   Evaluation at(int n, double R, double r) {
-    Design d;
-    d.n = n;
-    d.material = material;
-    d.R = R;
-    d.r = r;
-    return evaluate_design(p, d, "nlopt");
+    return evaluate_design(p, box.decode({static_cast<double>(material), static_cast<double>(n), R, r}), "nlopt");
   }
   // Returns (objective to maximise, worst constraint violation ≥ 0).
   std::pair<double, double> operator()(const std::vector<double>& x) {
@@ -161,6 +158,29 @@ nlopt::result optimize_keeping_errors(nlopt::opt& opt, CallbackState& st, std::v
   return r;
 }
 
+// How each phase's result reads as a stop (search.hpp, StopReason).
+StopReason stop_of(int r) {
+  switch (r) {
+    case nlopt::SUCCESS: case nlopt::STOPVAL_REACHED: case nlopt::FTOL_REACHED: case nlopt::XTOL_REACHED:
+      return StopReason::converged;
+    case nlopt::MAXEVAL_REACHED: case nlopt::MAXTIME_REACHED: return StopReason::budget;
+    default: return StopReason::stalled;
+  }
+}
+
+// The run's stop: the local phases', budget before stalled before converged (the least
+// finished material decides); the detail names each material's local result.
+StopRecord nlopt_stop(const std::vector<NloptOutcome>& ms) {
+  StopRecord st{StopReason::converged, "local phase:"};
+  for (const NloptOutcome& m : ms) {
+    const StopReason r = stop_of(m.local_result);
+    if (r == StopReason::budget || (r == StopReason::stalled && st.reason == StopReason::converged)) st.reason = r;
+    st.detail += " material " + std::to_string(m.material) + " " + m.local_result_name + ";";
+  }
+  st.detail.pop_back();
+  return st;
+}
+
 // Nearest series values below and above x (one value if x is a series value or out of range).
 std::vector<double> bracket(std::vector<double> values, double x) {
   std::sort(values.begin(), values.end());
@@ -171,6 +191,35 @@ std::vector<double> bracket(std::vector<double> values, double x) {
   return out;
 }
 
+
+// The snapped neighbours of the optimum x = (n, R, r) of one material in the snap series:
+// every combination of the series values around each of the box's variables, and every value
+// of a variable the box does not have (H0, when the series lists it).
+std::vector<Design> snap_designs(const Series& snap, int material, const std::vector<double>& x) {
+  const DesignSpace sp = DesignSpace::product(snap);
+  const std::map<std::string, double> at = {{"n", x[0]}, {"R", x[1]}, {"r", x[2]}};
+  std::vector<std::vector<double>> lists;
+  for (const DesignVariable& v : sp.variables()) {
+    if (v.name == "material") lists.push_back({static_cast<double>(material)});
+    else if (at.count(v.name)) lists.push_back(bracket(v.values, at.at(v.name)));
+    else lists.push_back(v.values);
+  }
+  std::vector<Design> out;
+  std::vector<std::size_t> k(lists.size(), 0);
+  for (bool more = true; more;) {
+    std::map<std::string, double> values;
+    for (std::size_t j = 0; j < lists.size(); ++j) values[sp.variables()[j].name] = lists[j][k[j]];
+    const Design d = sp.compose(values);
+    if (d.r < d.R) out.push_back(d);
+    more = false;  // next combination, the last list fastest
+    for (std::size_t j = lists.size(); j-- > 0 && !more;) {
+      if (++k[j] < lists[j].size()) more = true;
+      else k[j] = 0;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void check_nlopt_algorithm(const std::string& name, const std::string& where) { algorithm_by_name(name, where); }
@@ -178,39 +227,43 @@ void check_nlopt_algorithm(const std::string& name, const std::string& where) { 
 std::vector<std::size_t> run_nlopt(const SearchSpec& s, Archive& a) {
   const Problem& p = a.problem();
   const ContinuousSpace& cs = s.continuous;
+  const NloptSpec& ns = s.settings<NloptSpec>();
+  const DesignSpace box = DesignSpace::box(cs);
   std::vector<std::size_t> candidates;
-  for (int material : cs.materials) {
-    ContinuousModel model{p, s, material};
+  NloptRecord record;
+  for (std::size_t mi = 0; mi < cs.materials.size(); ++mi) {
+    const int material = cs.materials[mi];
+    ContinuousModel model{p, s, box, mi};
     NloptOutcome no;
     no.material = material;
-    no.global_algorithm = s.nlopt.global;
-    no.local_algorithm = s.nlopt.local;
+    no.global_algorithm = ns.global;
+    no.local_algorithm = ns.local;
     const std::vector<double> lb = {cs.n_lo, cs.R_lo, cs.r_lo}, ub = {cs.n_hi, cs.R_hi, cs.r_hi};
     std::vector<double> x = {0.5 * (lb[0] + ub[0]), 0.5 * (lb[1] + ub[1]), 0.5 * (lb[2] + ub[2])};
     double best = 0.0;
     {
-      nlopt::opt g(algorithm_by_name(s.nlopt.global, p.file + ": /search/nlopt/global"), 3);
+      nlopt::opt g(algorithm_by_name(ns.global, p.file + ": /search/nlopt/global"), 3);
       CallbackState st{&model, &g, nullptr, true, 0.0};
       // Penalty scale: a 100 % constraint violation costs the whole objective range seen.
       st.scale = std::abs(model(x).first) + 1e-300;
       g.set_lower_bounds(lb);
       g.set_upper_bounds(ub);
       g.set_max_objective(nlopt_objective, &st);
-      g.set_maxeval(s.nlopt.max_evals_global);
+      g.set_maxeval(ns.max_evals_global);
       const nlopt::result r = optimize_keeping_errors(g, st, &x, &best);
       no.global_result = r;
       no.global_result_name = result_name(r);
     }
     {
-      nlopt::opt l(algorithm_by_name(s.nlopt.local, p.file + ": /search/nlopt/local"), 3);
-      const bool cobyla = s.nlopt.local == "LN_COBYLA";
+      nlopt::opt l(algorithm_by_name(ns.local, p.file + ": /search/nlopt/local"), 3);
+      const bool cobyla = ns.local == "LN_COBYLA";
       CallbackState st{&model, &l, nullptr, !cobyla, std::abs(best) + 1e-300};
       l.set_lower_bounds(lb);
       l.set_upper_bounds(ub);
       l.set_max_objective(nlopt_objective, &st);
       if (cobyla && !s.constraints.empty()) l.add_inequality_constraint(nlopt_constraint, &st, 1e-6);
-      l.set_maxeval(s.nlopt.max_evals_local);
-      l.set_xtol_rel(s.nlopt.xtol_rel);
+      l.set_maxeval(ns.max_evals_local);
+      l.set_xtol_rel(ns.xtol_rel);
       const nlopt::result r = optimize_keeping_errors(l, st, &x, &best);
       no.local_result = r;
       no.local_result_name = result_name(r);
@@ -220,22 +273,13 @@ std::vector<std::size_t> run_nlopt(const SearchSpec& s, Archive& a) {
     no.R = x[1];
     no.r = x[2];
     no.objective = best;
-    // Snap: every combination of the nearest catalogue values around the optimum.
-    std::vector<Design> snap;
-    for (double n : bracket(std::vector<double>(cs.snap.n.begin(), cs.snap.n.end()), x[0]))
-      for (double R : bracket(cs.snap.R, x[1]))
-        for (double r : bracket(cs.snap.r, x[2])) {
-          Design d;
-          d.n = static_cast<int>(n);
-          d.material = material;
-          d.R = R;
-          d.r = r;
-          if (r < R) snap.push_back(d);
-        }
-    no.snapped = a.add(snap);
+    no.snapped = a.add(snap_designs(cs.snap, material, x));
     candidates.insert(candidates.end(), no.snapped.begin(), no.snapped.end());
-    a.outcome().nlopt.push_back(no);
+    record.materials.push_back(no);
   }
+  a.outcome().stop = nlopt_stop(record.materials);
+  a.outcome().record = std::move(record);
+  a.outcome().stages.push_back({"snapped", candidates, {}});
   return candidates;
 }
 

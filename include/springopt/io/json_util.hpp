@@ -22,6 +22,7 @@ class JsonObject {
 
   /// Rejects any key not in `allowed` (message lists the allowed keys).
   void allow_only(std::initializer_list<const char*> allowed) const;
+  void allow_only(const std::vector<std::string>& allowed) const;
 
   bool has(const char* key) const;
   const nlohmann::json& at(const char* key) const;  ///< required; throws if missing
