@@ -82,6 +82,7 @@ add_library(springopt_lib
   src/search/enumerate.cpp
   src/search/staged.cpp
   src/search/nsga2.cpp
+  src/search/valid.cpp
   src/screen.cpp
   src/study.cpp
   src/summary.cpp
@@ -152,7 +153,7 @@ target_link_libraries(springopt_report PUBLIC springopt_lib PRIVATE Threads::Thr
 target_compile_options(springopt_report PRIVATE -Wall -Wextra -Wpedantic)
 
 # The command-line tool.
-add_executable(springopt src/cli/main.cpp src/cli/help.cpp src/cli/progress.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
+add_executable(springopt src/cli/main.cpp src/cli/help.cpp src/frontend/progress.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
 target_link_libraries(springopt PRIVATE springopt_report springopt_lib fmt::fmt)
 # Loading the shared libpagmo costs every process about 32 MB before main (its static
 # initialisers build the CEC 2013/2014 benchmark tables; docs/PERFORMANCE.md, "Memory"). The
@@ -230,9 +231,9 @@ if(SPRINGOPT_BUILD_TESTS)
     string(REGEX REPLACE "^test_" "" name ${stem})
     springopt_add_test(${name})
   endforeach()
-  # The CLI's progress printer is tested with the parallel loop it draws for.
-  target_sources(test_parallel PRIVATE src/cli/progress.cpp)
-  target_include_directories(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+  # The front ends' progress printer is tested with the parallel loop it draws for.
+  target_sources(test_parallel PRIVATE src/frontend/progress.cpp)
+  target_include_directories(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/frontend)
   target_link_libraries(test_parallel PRIVATE fmt::fmt)
   # The independent oracle (tests/oracle/, shares no code with src/) for test_oracle.
   target_sources(test_oracle PRIVATE tests/oracle/helix_energy.cpp tests/oracle/workspace.cpp)

@@ -24,7 +24,7 @@ set_target_properties(springopt_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(springopt_lib PRIVATE -fno-semantic-interposition)
 
 pybind11_add_module(springopt_python NO_EXTRAS module.cpp py_problem.cpp py_evaluate.cpp py_study.cpp
-                    ${PROJECT_SOURCE_DIR}/src/cli/progress.cpp)
+                    ${PROJECT_SOURCE_DIR}/src/frontend/progress.cpp)
 set_target_properties(springopt_python PROPERTIES OUTPUT_NAME springopt
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(springopt_python PRIVATE springopt_lib fmt::fmt)

@@ -5,7 +5,7 @@
 
 #include <pybind11/stl.h>
 
-#include "../src/cli/progress.hpp"
+#include "../src/frontend/progress.hpp"
 #include "py_common.hpp"
 #include "springopt/expect.hpp"
 #include "springopt/io/documents.hpp"
@@ -116,7 +116,7 @@ void bind_study(pyb::module_& m) {
           throw InputError("--threads \"" + std::to_string(threads) + "\": must be a decimal integer in [1, 1024]");
         RunOptions run;
         run.threads = threads;
-        run.progress = progress ? cli::stderr_progress(false) : ProgressFn();  // drawn as the CLI draws it
+        run.progress = progress ? frontend::stderr_progress(false) : ProgressFn();  // drawn as the CLI draws it
         auto flag = std::make_shared<std::atomic<bool>>(false);
         run.cancel = signal_hook(flag);
         bool cancelled = false;

@@ -1,4 +1,5 @@
 #include "springopt/manufacturing.hpp"
+#include "springopt/valid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,6 +62,7 @@ std::vector<CheckResult> spring_checks(const Spring& s, int material_id, const M
                                        const TensileTable& table, const WorkspaceLoads& loads,
                                        std::optional<double> Rm_override) {
   using Status = CheckResult::Status;
+  require_valid(o, "spring_checks", "maker's options");
   const double d = 2.0 * s.r, D = 2.0 * s.R, w = D / d, L0 = s.H0, n = s.n;
   std::vector<CheckResult> out;
   out.reserve(check_names().size());  // one of each: no doubling of the vector (a run keeps every design's checks)

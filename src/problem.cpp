@@ -57,4 +57,17 @@ Spring make_spring(const Problem& p, const Design& d, const std::string& where) 
   return s;
 }
 
+bool ModelOptions::valid(std::string* why) const {
+  std::string w;
+  if (!spring.valid(&w)) {
+    if (why) *why = "spring: " + w;
+    return false;
+  }
+  if (!workspace.valid(&w)) {
+    if (why) *why = "workspace: " + w;
+    return false;
+  }
+  return true;
+}
+
 }  // namespace springopt

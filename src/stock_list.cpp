@@ -14,7 +14,9 @@
 #include "springopt/bounds.hpp"
 #include "springopt/text.hpp"
 #include "springopt/units.hpp"
+#include "springopt/valid.hpp"
 #include "stock_columns.hpp"
+#include "valid_rules.hpp"
 
 namespace springopt {
 namespace {
@@ -485,25 +487,26 @@ class Reader {
   std::vector<CsvIssue> row_issues_;
 };
 
-void check_options(const StockListOptions& o) {
-  if (o.delimiter != 0 && o.delimiter != ',' && o.delimiter != ';' && o.delimiter != '\t')
-    throw std::invalid_argument("StockListOptions::delimiter must be 0 (detect), ',', ';' or tab");
-  if (o.max_errors < 1) throw std::invalid_argument("StockListOptions::max_errors must be >= 1");
-  if (!(o.rate_tolerance > 0.0 && o.rate_tolerance <= 1.0))
-    throw std::invalid_argument("StockListOptions::rate_tolerance must be in (0, 1]");
-  for (const auto& [from, to] : o.columns)
-    if (!stock::native_column(to))
-      throw std::invalid_argument("StockListOptions::columns: \"" + from + "\" maps to \"" + to +
-                                  "\", which is not a stock-list column name (see stock_column_names())");
-}
-
 }  // namespace
+
+bool StockListOptions::valid(std::string* why) const {
+  valid_detail::Rules c(why);
+  c.that(delimiter == 0 || delimiter == ',' || delimiter == ';' || delimiter == '\t', "delimiter", delimiter,
+         "must be 0 (detect), ',', ';' or tab")
+      .that(max_errors >= 1, "max_errors", static_cast<double>(max_errors), "must be >= 1")
+      .that(rate_tolerance > 0.0 && rate_tolerance <= 1.0, "rate_tolerance", rate_tolerance, "must be in (0, 1]");
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    c.that(stock::native_column(columns[i].second).has_value(), "columns", static_cast<double>(i),
+           "\"" + columns[i].first + "\" maps to \"" + columns[i].second +
+               "\", which is not a stock-list column name (see stock_column_names())");
+  return c.ok();
+}
 
 const std::vector<std::string>& stock_column_names() { return stock::native_names(); }
 
 std::vector<StockItem> parse_stock_list(std::string_view text, const std::string& where,
                                         const StockListOptions& options) {
-  check_options(options);
+  require_valid(options, "parse_stock_list", "StockListOptions");
   return Reader(where, options).run(text);
 }
 

@@ -1,4 +1,5 @@
 #include "springopt/tolerance.hpp"
+#include "springopt/valid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +31,7 @@ std::size_t column_of(const std::vector<std::array<double, 2>>& cols, double w, 
 }  // namespace
 
 ToleranceBox tolerance_box(const ToleranceTables& t, int grade, const Spring& s) {
-  if (grade < 1 || grade > 3) throw std::invalid_argument("tolerance_box: grade must be 1, 2 or 3");
+  if (grade < 1 || grade > 3) throw std::invalid_argument("tolerance_box: grade must be 1, 2 or 3");  // ToleranceSpec::valid's rule
   if (!(s.r > 0.0 && s.R > s.r && s.H0 > 0.0)) throw std::invalid_argument("tolerance_box: needs 0 < r < R and H0 > 0");
   ToleranceBox b;
   const double D = 2e3 * s.R, d = 2e3 * s.r, L0 = 1e3 * s.H0, w = D / d;  // mm
@@ -63,6 +64,7 @@ Spring perturbed(const Spring& s, const ToleranceBox& b, const std::array<double
 ToleranceResult tolerance_intervals(const Joint& j, const Limits& lim, const SpringOptions& sopt,
                                     const WorkspaceOptions& wopt, const Spring& s,
                                     const WorkspaceResult& nominal, const ToleranceSpec& spec) {
+  require_valid(spec, "tolerance_intervals", "tolerances");
   ToleranceResult t;
   t.grade = spec.grade;
   t.method = spec.method;

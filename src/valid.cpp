@@ -1,55 +1,27 @@
-// The validity rules of the library's option structs (the `valid` members declared in
-// spring.hpp, workspace.hpp, joint.hpp and search.hpp), in the way of Ceres'
+// The validity rules of the physics layer's option structs (the `valid` members declared in
+// spring.hpp, workspace.hpp, joint.hpp, manufacturing.hpp and tolerance.hpp; the search's are
+// in src/search/valid.cpp), in the way of Ceres'
 // Solver::Options::IsValid: one rule per field, the same ranges the problem parser
 // enforces (docs/PROBLEM-FORMAT.md, "Bounds"), so that a struct built in code is held to
 // what a problem file is held to. Every library entry point that takes one calls
 // require_valid() (valid.hpp) and refuses an invalid one with std::invalid_argument.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 
 #include "springopt/bounds.hpp"
 #include "springopt/joint.hpp"
-#include "springopt/search.hpp"
+#include "springopt/manufacturing.hpp"
+#include "springopt/tolerance.hpp"
 #include "springopt/spring.hpp"
 #include "springopt/workspace.hpp"
+#include "valid_rules.hpp"
 
 namespace springopt {
 namespace {
-
+using valid_detail::Rules;
 constexpr double kHalfPi = 1.5707963267948966;
-
-// Collects the first broken rule: "FIELD: RULE (value V)".
-class Rules {
- public:
-  explicit Rules(std::string* why) : why_(why) {}
-  // Requires lo <= v <= hi (NaN fails).
-  Rules& in(const char* field, double v, double lo, double hi, const char* unit = "") {
-    if (!(v >= lo && v <= hi)) fail(field, v, "must be in [" + g(lo) + ", " + g(hi) + "]" + (*unit ? " " + std::string(unit) : ""));
-    return *this;
-  }
-  Rules& that(bool ok, const char* field, double v, const std::string& rule) {
-    if (!ok) fail(field, v, rule);
-    return *this;
-  }
-  bool ok() const { return ok_; }
-
- private:
-  static std::string g(double x) {
-    std::ostringstream s;
-    s.precision(17);
-    s << x;
-    return s.str();
-  }
-  void fail(const char* field, double v, const std::string& rule) {
-    if (!ok_) return;  // keep the first
-    ok_ = false;
-    if (why_) *why_ = std::string(field) + ": " + rule + " (value " + g(v) + ")";
-  }
-  std::string* why_;
-  bool ok_ = true;
-};
-
 }  // namespace
 
 bool Spring::valid(std::string* why) const {
@@ -121,44 +93,26 @@ bool Joint::valid(std::string* why) const {
   return c.ok();
 }
 
-bool NloptSpec::valid(std::string* why) const {
+bool MakerOptions::valid(std::string* why) const {
   Rules c(why);
-  c.that(!global.empty(), "global", 0, "must name an NLopt algorithm")
-      .that(!local.empty(), "local", 0, "must name an NLopt algorithm")
-      .in("max_evals_global", max_evals_global, 1, 1e7)
-      .in("max_evals_local", max_evals_local, 1, 1e7)
-      .that(xtol_rel > 0.0 && xtol_rel < 1.0, "xtol_rel", xtol_rel, "must be in (0, 1)");
+  c.in("end_coils", end_coils, 0.0, 100.0)
+      .that(seat_factor > 0.0 && seat_factor <= 10.0, "seat_factor", seat_factor,
+            "must be in (0, 10] (EN 13906-1 seating coefficients are 0.5 to 2)")
+      .that(min_natural_frequency >= 0.0 && std::isfinite(min_natural_frequency), "min_natural_frequency",
+            min_natural_frequency, "must be finite and >= 0 (Hz)");
+  const auto& names = check_names();
+  for (std::size_t i = 0; i < required.size(); ++i) {
+    c.that(std::find(names.begin(), names.end(), required[i]) != names.end(), "required", static_cast<double>(i),
+           "entry " + std::to_string(i) + " (\"" + required[i] + "\") is not a check name");
+    c.that(std::find(required.begin(), required.begin() + static_cast<long>(i), required[i]) == required.begin() + static_cast<long>(i),
+           "required", static_cast<double>(i), "entry " + std::to_string(i) + " (\"" + required[i] + "\") is listed twice");
+  }
   return c.ok();
 }
 
-bool EnumerateSettings::valid(std::string*) const { return true; }
-
-bool StagedSettings::valid(std::string* why) const {
+bool ToleranceSpec::valid(std::string* why) const {
   Rules c(why);
-  c.that(!stages.empty(), "stages", 0, "must hold at least one stage");
-  for (const Stage& st : stages) c.that(!st.vary.empty(), "stages", 0, "each stage must vary at least one variable");
-  return c.ok();
-}
-
-bool Nsga2Spec::valid(std::string* why) const {
-  Rules c(why);
-  c.that(population >= 8 && population <= 4096 && population % 4 == 0, "population", population,
-         "must be a multiple of 4 in [8, 4096]")
-      .in("max_evaluations", max_evaluations, 1, 1e7)
-      .that(max_evaluations >= population, "max_evaluations", max_evaluations,
-            "must be at least population (the initial population is evaluated whole)")
-      .in("max_generations", max_generations, 1, 1e6)
-      .that(cr >= 0.0 && cr < 1.0, "cr", cr, "must be in [0, 1)")
-      .that(eta_c >= 1.0 && eta_c < 100.0, "eta_c", eta_c, "must be in [1, 100)")
-      .in("m", m, 0.0, 1.0)
-      .that(eta_m >= 1.0 && eta_m < 100.0, "eta_m", eta_m, "must be in [1, 100)");
-  return c.ok();
-}
-
-bool RunOptions::valid(std::string* why) const {
-  Rules c(why);
-  c.in("threads", threads, 0, 1024).in("shard_count", shard_count, 1, 1e6).that(
-      shard_index >= 0 && shard_index < shard_count, "shard_index", shard_index, "must be in [0, shard_count)");
+  c.that(grade >= 1 && grade <= 3, "grade", grade, "must be 1, 2 or 3 (EN 15800 tolerance grades)");
   return c.ok();
 }
 

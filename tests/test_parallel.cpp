@@ -76,7 +76,7 @@ namespace {
 // What a printer writes for a task of `total` items, every item reported in turn.
 std::string printed(bool terminal, std::size_t total) {
   std::FILE* f = std::tmpfile();
-  const ProgressFn p = cli::progress_printer(terminal, f);
+  const ProgressFn p = frontend::progress_printer(terminal, f);
   for (std::size_t k = 1; k <= total; ++k) p("designs", k, total);
   std::fflush(f);
   std::rewind(f);
@@ -124,4 +124,4 @@ TEST(ProgressPrinter, ATerminalGetsABarRedrawnInPlaceAndEndedByANewline) {
   EXPECT_NE(text.find('#'), std::string::npos);
 }
 
-TEST(ProgressPrinter, QuietMeansNoProgressFunction) { EXPECT_FALSE(cli::stderr_progress(true)); }
+TEST(ProgressPrinter, QuietMeansNoProgressFunction) { EXPECT_FALSE(frontend::stderr_progress(true)); }

@@ -11,6 +11,7 @@
 
 #include "../src/report/front_table.hpp"
 #include "../src/markup.hpp"
+#include "springopt/report.hpp"
 
 namespace {
 
@@ -143,4 +144,21 @@ TEST(ReportTables, FrontTableOfAStockListShowsEachPartAndItsPrice) {
   EXPECT_NE(t.find("<td>LC-020</td><td>4.5 EUR</td><td>44</td>"), std::string::npos);           // #3
   EXPECT_NE(t.find("<td>LC-030 &lt;B&gt;</td><td>3.5 EUR</td><td>43</td>"), std::string::npos);  // #2, escaped
   EXPECT_NE(t.find("<td>LC-010</td><td>—</td><td>41</td>"), std::string::npos);                 // #0, no price
+}
+
+// Issue 25: ReportOptions has valid(), and write_report refuses an invalid one with its reason
+// before it writes anything.
+TEST(ReportTables, ReportOptionsWithoutAGnuplotProgramAreRefused) {
+  springopt::ReportOptions o;
+  EXPECT_TRUE(o.valid());
+  o.gnuplot.clear();
+  std::string why;
+  EXPECT_FALSE(o.valid(&why));
+  EXPECT_EQ(why, "gnuplot: must name a program (value \"\")");
+  try {
+    springopt::write_report(springopt::Results{}, {}, o, "/nonexistent/never-written");
+    ADD_FAILURE() << "write_report accepted an empty gnuplot";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "write_report: report options: gnuplot: must name a program (value \"\")");
+  }
 }

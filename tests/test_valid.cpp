@@ -10,6 +10,9 @@
 #include <string>
 
 #include "paper_fixture.hpp"
+#include "springopt/catalogue.hpp"
+#include "springopt/manufacturing.hpp"
+#include "springopt/problem.hpp"
 #include "springopt/search.hpp"
 #include "springopt/workspace.hpp"
 #include "springopt/workspace_stats.hpp"
@@ -119,4 +122,58 @@ TEST(Valid, TheEntryPointsRefuseAnInvalidStructWithItsReason) {
   Limits lim = paper_limits();
   lim.x_max = lim.x_min;
   EXPECT_NE(what([&] { analyse_workspace(paper_joint(), paper_choice(), lim, {}, {}); }).find("limits: x_max"), std::string::npos);
+}
+
+// Issue 25: every options struct has valid(), and an entry point that takes one refuses an
+// invalid one with its reason. Each rule is the problem parser's (docs/PROBLEM-FORMAT.md,
+// docs/CATALOGUES.md, docs/TOLERANCES.md), so a struct built in code is held to it.
+TEST(Valid, TheOptionsStructsOfTheChecksCataloguesTolerancesAndModelRefuseWithTheirReason) {
+  EXPECT_TRUE(MakerOptions{}.valid());
+  EXPECT_TRUE(StockListOptions{}.valid());
+  EXPECT_TRUE(ToleranceSpec{}.valid());
+  EXPECT_TRUE(ModelOptions{}.valid());
+  MakerOptions mo;
+  mo.end_coils = -1;
+  refused(mo, "end_coils");
+  mo = {};
+  mo.seat_factor = 0;
+  refused(mo, "seat_factor");
+  mo = {};
+  mo.min_natural_frequency = -5;
+  refused(mo, "min_natural_frequency");
+  mo = {};
+  mo.required = {"solid_length", "no_such_check"};
+  refused(mo, "required");
+  mo.required = {"solid_length", "solid_length"};
+  refused(mo, "required");
+  StockListOptions so;
+  so.delimiter = '|';
+  refused(so, "delimiter");
+  so = {};
+  so.max_errors = 0;
+  refused(so, "max_errors");
+  so = {};
+  so.rate_tolerance = 0;
+  refused(so, "rate_tolerance");
+  so = {};
+  so.columns = {{"Outside Diameter (mm)", "diameter"}};
+  refused(so, "columns");
+  ToleranceSpec ts;
+  ts.grade = 4;
+  refused(ts, "grade");
+  ModelOptions m;
+  m.workspace.ntheta = 0;
+  refused(m, "workspace");
+  m = {};
+  m.spring.quadrature_nodes = 0;
+  refused(m, "spring");
+  // The entry points.
+  so = {};
+  so.max_errors = 0;
+  EXPECT_EQ(what([&] { parse_stock_list("part_id,material_id,d_m,D_m,n,L0_m\n", "s.csv", so); }),
+            "parse_stock_list: StockListOptions: max_errors: must be >= 1 (value 0)");
+  mo = {};
+  mo.end_coils = -1;
+  EXPECT_EQ(what([&] { spring_checks(paper_choice(), 4, mo, TensileTable{}, WorkspaceLoads{}); }),
+            "spring_checks: maker's options: end_coils: must be in [0, 100] (value -1)");
 }

@@ -74,6 +74,10 @@ struct StockListOptions {
   /// id, and ids are checked against them. Without, it must hold integer ids.
   const std::vector<Material>* materials = nullptr;
   double rate_tolerance = 0.10;  ///< relative tolerance of the published-rate check, in (0, 1]
+  /// True when delimiter is 0, ',', ';' or tab, max_errors >= 1, rate_tolerance in (0, 1] and
+  /// every column map target is a stock-list column name; else false with the first broken
+  /// rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// The column names a column map may name (the native columns of the format).

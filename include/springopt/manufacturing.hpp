@@ -62,6 +62,9 @@ struct MakerOptions {
   /// The checks of default_constraint_checks() are constraints of every search unless a
   /// problem switches them off with "default_constraints": false (docs/MANUFACTURABILITY.md).
   bool default_constraints = true;
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// The maker's checks that decide whether a spring can work at all, constraints by default:

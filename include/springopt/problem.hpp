@@ -22,6 +22,8 @@ namespace springopt {
 struct ModelOptions {
   SpringOptions spring;
   WorkspaceOptions workspace;
+  /// spring.valid() and workspace.valid(), the broken rule prefixed "spring: " or "workspace: ".
+  bool valid(std::string* why = nullptr) const;
 };
 
 struct Problem {

@@ -27,6 +27,8 @@ struct ReportOptions {
   /// The run's threads and timings (run metadata, not part of the Results: run_times()
   /// reads them from the run record beside the results file), shown in the Timings table.
   RunTimes run;
+  /// True when gnuplot names a program (non-empty); else false with the rule in *why.
+  bool valid(std::string* why = nullptr) const;
 };
 
 /// The design parameters (n, material, R, r, H0; in that order) that take more than one

@@ -43,6 +43,9 @@ struct ToleranceSpec {
   int grade = 2;
   ToleranceMethod method = ToleranceMethod::sensitivity;
   ToleranceTables tables;
+  /// True when every field is within its documented range (docs/PROBLEM-FORMAT.md); else
+  /// false with the first broken rule, "FIELD: RULE (value V)", in *why (if non-null).
+  bool valid(std::string* why = nullptr) const;
 };
 
 

@@ -7,7 +7,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "progress.hpp"
+#include "../frontend/progress.hpp"
 #include "springopt/io/documents.hpp"
 #include "springopt/output_file.hpp"
 
@@ -42,7 +42,7 @@ int run_check(int argc, char** argv) {
   RunOptions ro;
   ro.threads = a.integer("threads", 1, 1024).value_or(0);
   if (!sub.is_results) {  // all input is validated; now the work
-    ro.progress = stderr_progress(a.flag("quiet"));
+    ro.progress = frontend::stderr_progress(a.flag("quiet"));
     ran = run_study(run.problem, run.spec, ro);
   }
   const SearchOutcome& out = ran ? ran->outcome : run.out;

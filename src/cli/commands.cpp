@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "args.hpp"
-#include "progress.hpp"
+#include "../frontend/progress.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/io/documents.hpp"
 #include "springopt/io/load.hpp"
@@ -164,7 +164,7 @@ int run_optimise(int argc, char** argv) {
   const SearchSpec spec = *loaded.study;
   RunOptions ro;
   ro.threads = a.integer("threads", 1, 1024).value_or(0);
-  ro.progress = stderr_progress(a.flag("quiet"));
+  ro.progress = frontend::stderr_progress(a.flag("quiet"));
   ro.full_detail = a.flag("full-detail");
   ro.screen = a.flag("screen");
   if (ro.screen && spec.method() != Method::enumerate)

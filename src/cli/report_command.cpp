@@ -12,7 +12,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "progress.hpp"
+#include "../frontend/progress.hpp"
 #include "springopt/design_maps.hpp"
 #include "springopt/input_error.hpp"
 #include "springopt/io/documents.hpp"
@@ -67,7 +67,7 @@ int run_report(int argc, char** argv) {
   if (auto g = a.value("map-grid")) parse_grid(*g, &mo);
   if (auto t = a.number("tension-theta")) mo.tension_theta = *t;
   mo.threads = a.integer("threads", 1, 1024).value_or(0);
-  mo.progress = stderr_progress(a.flag("quiet"));
+  mo.progress = frontend::stderr_progress(a.flag("quiet"));
   o.results_file = a.positional[0];
 
   const std::string gnuplot = find_program("gnuplot");

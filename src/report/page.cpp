@@ -11,6 +11,7 @@
 #include "front_table.hpp"
 #include "gnuplot.hpp"
 #include "html.hpp"
+#include "springopt/valid.hpp"
 #include "springopt/datasheet.hpp"
 #include "springopt/enum_names.hpp"
 #include "springopt/front_selection.hpp"
@@ -104,7 +105,14 @@ const char* kCss =
 
 }  // namespace
 
+bool ReportOptions::valid(std::string* why) const {
+  if (!gnuplot.empty()) return true;
+  if (why) *why = "gnuplot: must name a program (value \"\")";
+  return false;
+}
+
 ReportOutcome write_report(const Results& results, const DesignFigureData& dd, const ReportOptions& o, const std::string& dir_name) {
+  require_valid(o, "write_report", "report options");
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(dir_name);
   ReportOutcome out;

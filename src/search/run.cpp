@@ -14,8 +14,9 @@ SearchOutcome run_search(const Problem& p, const SearchSpec& s, const RunOptions
   require_valid(o, "run_search", "run options");
   require_valid(p.joint, "run_search", "joint");
   require_valid(p.limits, "run_search", "limits");
-  require_valid(p.model.spring, "run_search", "spring options");
-  require_valid(p.model.workspace, "run_search", "workspace options");
+  require_valid(p.model, "run_search", "model options");
+  require_valid(p.checks, "run_search", "maker's options (/checks)");
+  if (p.tolerances) require_valid(*p.tolerances, "run_search", "tolerances");
   if (o.screen && s.method() != Method::enumerate)
     throw std::invalid_argument("run_search: run options: screen: applies to the enumerate method only");
   const Strategy& strategy = strategy_of(s.method());

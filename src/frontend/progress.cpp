@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace springopt::cli {
+namespace springopt::frontend {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -85,4 +85,4 @@ ProgressFn stderr_progress(bool quiet) {
   return progress_printer(::isatty(STDERR_FILENO) != 0, stderr);
 }
 
-}  // namespace springopt::cli
+}  // namespace springopt::frontend
