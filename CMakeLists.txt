@@ -219,6 +219,14 @@ if(SPRINGOPT_BUILD_TESTS)
                    -DCXX=${CMAKE_CXX_COMPILER} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/layers_check
                    "-DEIGEN=$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,|>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_layers.cmake)
+  # The layer order (docs/ARCHITECTURE.md, "The layers"): every file in a layer of the map, no
+  # include upward; and the check itself fails on a deliberate upward include (a fixture tree).
+  add_test(NAME Layers.NoIncludeUpward
+           COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DORDER_ONLY=ON
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_layers.cmake)
+  add_test(NAME Layers.UpwardIncludeFails
+           COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_layers_fixture.cmake)
   # The report runs no model (docs/ARCHITECTURE.md, "The report"): no model function among
   # the symbols its library refers to.
   add_test(NAME Layers.ReportRunsNoModel

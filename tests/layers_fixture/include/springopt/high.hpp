@@ -1,0 +1,2 @@
+// study: may include physics
+#pragma once

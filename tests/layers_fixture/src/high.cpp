@@ -1,0 +1,2 @@
+// study: includes physics, which is allowed
+#include "springopt/low.hpp"

@@ -1,0 +1,2 @@
+// in no layer of the map
+int stray = 0;
