@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : std::string(SPRINGOPT_SOURCE_DIR) + "/problems/zhang2020-tradeoff.json";
   const Problem p = load_problem(file);
   SearchSpec s = parse_search(p);
-  s.method = Method::enumerate;
+  const StrategySettings as_declared = s.strategy;
+  s.strategy = EnumerateSettings{};
   const SearchOutcome truth = run_search(p, s, RunOptions{});
   const std::size_t N = truth.evaluations.size();
   std::vector<std::vector<double>> tf;
@@ -47,25 +48,27 @@ int main(int argc, char** argv) {
   const double hv_true = hypervolume(tf, ref);
   std::printf("problem %s: %zu designs, true front %zu designs, HV %.9g (reference %s)\n", p.name.c_str(), N,
               truth.pareto_front.size(), hv_true, declared ? "declared" : "derived");
-  s.method = Method::nsga2;
-  s.nsga2.max_evaluations = argc > 2 ? std::atoi(argv[2]) : static_cast<int>(N / 5);
-  s.nsga2.population = argc > 3 ? std::atoi(argv[3]) : s.nsga2.population;
-  const std::vector<int> marks = {50, 100, 150, 200, 250, 300, s.nsga2.max_evaluations};
+  Nsga2Spec g = std::holds_alternative<Nsga2Spec>(as_declared) ? std::get<Nsga2Spec>(as_declared) : Nsga2Spec{};
+  g.max_evaluations = argc > 2 ? std::atoi(argv[2]) : static_cast<int>(N / 5);
+  g.population = argc > 3 ? std::atoi(argv[3]) : g.population;
+  const std::vector<int> marks = {50, 100, 150, 200, 250, 300, g.max_evaluations};
   std::vector<std::vector<double>> ratio(marks.size());
   std::vector<int> final_unique, final_calls;
   for (unsigned seed = 1; seed <= 10; ++seed) {
-    s.nsga2.seed = seed;
+    g.seed = seed;
+    s.strategy = g;
     const SearchOutcome o = run_search(p, s, RunOptions{});
+    const std::vector<std::pair<int, int>>& history = o.record_as<Nsga2Record>()->history;
     for (std::size_t m = 0; m < marks.size(); ++m) {
       std::size_t count = 0;  // the last generation within the mark
-      for (const auto& [u, c] : o.nsga2_history)
+      for (const auto& [u, c] : history)
         if (u <= marks[m]) count = static_cast<std::size_t>(u);
       ratio[m].push_back(front_hv(s, o, count, ref) / hv_true);
     }
-    final_unique.push_back(o.nsga2_history.back().first);
-    final_calls.push_back(o.nsga2_history.back().second);
+    final_unique.push_back(history.back().first);
+    final_calls.push_back(history.back().second);
     std::printf("seed %2u: %d unique evaluations (%d fitness calls), %zu generations, HV ratio %.5f\n", seed,
-                final_unique.back(), final_calls.back(), o.nsga2_history.size() - 1, ratio.back().back());
+                final_unique.back(), final_calls.back(), history.size() - 1, ratio.back().back());
   }
   std::printf("\n| unique evaluations <= | min | median | max HV ratio (10 seeds) |\n|---|---|---|---|\n");
   for (std::size_t m = 0; m < marks.size(); ++m) {
