@@ -241,5 +241,33 @@ TEST(NloptSearchKnownBugs, CheckConstraintInAContinuousSearch) {
 
 /// The text summary writes for a design (an oracle of its own, not design_text).
 
+// The stop record (docs/SEARCH.md, "Why a search stopped") read against NLopt's own result
+// codes: a local phase that hits max_evals_local is a budget stop; one that meets xtol_rel in
+// every material is converged. Two runs: a budget of 2 local evaluations (COBYLA needs more
+// than n + 1 = 4 to build its first simplex, so it cannot converge), and a loose tolerance
+// with room to meet it.
+TEST(NloptSearch, TheStopRecordFollowsTheLocalPhasesResults) {
+  json tight = continuous_doc(3, 2);
+  tight["constraints"] = json::array();
+  const Problem p1 = problem_of(tight);
+  const SearchOutcome o1 = run_search(p1, parse_search(p1), quiet());
+  ASSERT_TRUE(o1.stop);
+  ASSERT_EQ(nlopt_of(o1).size(), 1u);
+  EXPECT_EQ(nlopt_of(o1)[0].local_result_name, "MAXEVAL_REACHED");
+  EXPECT_EQ(o1.stop->reason, StopReason::budget) << o1.stop->detail;
+  EXPECT_NE(o1.stop->detail.find("material 4 MAXEVAL_REACHED"), std::string::npos) << o1.stop->detail;
+
+  json loose = continuous_doc(3, 200);
+  loose["constraints"] = json::array();
+  loose["search"]["nlopt"]["xtol_rel"] = 0.5;
+  const Problem p2 = problem_of(loose);
+  const SearchOutcome o2 = run_search(p2, parse_search(p2), quiet());
+  ASSERT_TRUE(o2.stop);
+  const std::string r = nlopt_of(o2).at(0).local_result_name;
+  const bool met = r == "XTOL_REACHED" || r == "FTOL_REACHED" || r == "SUCCESS";
+  EXPECT_TRUE(met) << r;  // 200 evaluations for a 50 % tolerance
+  EXPECT_EQ(o2.stop->reason, met ? StopReason::converged : StopReason::budget) << o2.stop->detail;
+}
+
 }  // namespace
 }  // namespace springopt
