@@ -1,5 +1,6 @@
 // The collector of broken rules behind every `valid` member (src/valid.cpp for the physics
-// option structs, src/search/valid.cpp for the search's, and the edges' own), in the way of
+// option structs, src/search/ for the search's (RunOptions in valid.cpp, each strategy's
+// settings in its file), stock_list.cpp for StockListOptions), in the way of
 // Ceres' Solver::Options::IsValid: one rule per field, the first broken one kept as
 // "FIELD: RULE (value V)". Private to the libraries.
 #pragma once

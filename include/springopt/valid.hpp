@@ -1,6 +1,7 @@
 // Refusing an invalid option struct at a library entry point (the `valid` members of
-// Spring, SpringOptions, Limits, WorkspaceOptions, Joint, NloptSpec, Nsga2Spec, RunOptions;
-// rules in src/valid.cpp).
+// every options struct: the physics ones, each strategy's settings, RunOptions, MakerOptions,
+// StockListOptions, ToleranceSpec, ModelOptions, ReportOptions; docs/ARCHITECTURE.md says
+// where each one's rules are).
 #pragma once
 
 #include <stdexcept>

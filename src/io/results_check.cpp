@@ -56,11 +56,11 @@ class Checker {
     const json& v = member(o, path, key, optional);
     if (!(v.is_string() || (optional && v.is_null()))) fail(path + "/" + key, v, "must be a string");
   }
-  // NSGA-II's record (io/study.hpp nsga2_json): the totals, and, when present (files since
+  // NSGA-II's record (src/io/strategies.cpp, write_nsga2): the totals, and, when present (files since
   // the history was written), one [unique, calls] pair per generation plus the initial
   // population, never decreasing, the last equal to the totals.
   void nsga2(const json& g, const std::string& at) const {
-    constexpr long long kIntMax = std::numeric_limits<int>::max();  // SearchOutcome::nsga2_history holds ints
+    constexpr long long kIntMax = std::numeric_limits<int>::max();  // Nsga2Record::history holds ints
     // At most max_generations (the problem file's limit: 10^6), so that a reader's per-generation
     // record stays bounded whatever the file says.
     const long long gens = integer(g, at, "generations", 0, 1000000);

@@ -139,7 +139,11 @@ SearchSpec parse_study(const nlohmann::json& doc, const Problem& p) {
   const JsonObject root(doc, where, "");
   SearchSpec s;
   const JsonObject so = root.object("search");
-  so.allow_only({"space", "method", "stages", "nlopt", "nsga2", "threads"});
+  std::vector<std::string> keys = {"space", "method"};  // and each strategy's settings key (io/strategies.hpp)
+  for (const io::StrategyIo& st : io::strategy_ios())
+    if (*st.key) keys.push_back(st.key);
+  keys.push_back("threads");
+  so.allow_only(keys);
   parse_space(so.object("space"), p, base, &s);
   parse_strategy(so, p, &s);
   s.threads = so.integer("threads", 0);

@@ -20,3 +20,7 @@ std::vector<std::size_t> run_enumerate(const SearchSpec& s, Archive& a) {
 }
 
 }  // namespace springopt::search_detail
+
+// The settings' rules (search.hpp; docs/SEARCH.md), checked by run_search through the table of
+// strategies (strategies.cpp).
+bool springopt::EnumerateSettings::valid(std::string*) const { return true; }

@@ -57,7 +57,8 @@ void check_nlopt_algorithm(const std::string& name, const std::string& where);
 // ---- Strategies: each proposes designs, adds them to the archive and returns the
 // candidates of the final selection (indices into the archive's evaluations), recording
 // its stages, its record and why it stopped in the outcome. A new strategy is its own file
-// with one of these functions and one row of the table (strategies.cpp; docs/ARCHITECTURE.md).
+// with its run_NAME(const SearchSpec&, Archive&) and one row of the table, where run_NAME is
+// declared (strategies.cpp; docs/SEARCH.md, "Adding a strategy").
 
 /// One strategy (pagmo's algorithm, apart from the problem): the space kinds it searches,
 /// the check of its settings (std::invalid_argument with the reason) and its run.
@@ -77,18 +78,5 @@ std::string strategies_for(SpaceKind k);
 /// The kinds' names joined: "product or stock".
 std::string space_names(const std::vector<SpaceKind>& kinds);
 
-/// Every design of the space (product series or stock list), this shard's share only.
-std::vector<std::size_t> run_enumerate(const SearchSpec& s, Archive& a);
-/// The paper's staged search: each stage varies some parameters over the series and takes
-/// the others from the previous stage's selection (docs/SEARCH.md, "Staged").
-std::vector<std::size_t> run_staged(const SearchSpec& s, Archive& a);
-/// The continuous search (docs/SEARCH.md, "NLopt"): per material a global then a local
-/// phase, then the snapped catalogue neighbours are evaluated exactly; each material's
-/// record goes to outcome().record (NloptRecord).
-std::vector<std::size_t> run_nlopt(const SearchSpec& s, Archive& a);
-/// Seeded NSGA-II over a product or stock space (docs/SEARCH.md, "NSGA-II"): the
-/// variables are the space's (DesignSpace::decode), so every child is a catalogue design;
-/// its history goes to outcome().record (Nsga2Record).
-std::vector<std::size_t> run_nsga2(const SearchSpec& s, Archive& a);
 
 }  // namespace springopt::search_detail

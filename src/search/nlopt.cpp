@@ -7,6 +7,7 @@
 #include <cmath>
 #include <exception>
 
+#include "../valid_rules.hpp"
 #include "internal.hpp"
 #include "springopt/design_space.hpp"
 #include "springopt/reasons.hpp"
@@ -284,3 +285,15 @@ std::vector<std::size_t> run_nlopt(const SearchSpec& s, Archive& a) {
 }
 
 }  // namespace springopt::search_detail
+
+// The settings' rules (search.hpp; docs/SEARCH.md), checked by run_search through the table of
+// strategies (strategies.cpp).
+bool springopt::NloptSpec::valid(std::string* why) const {
+  valid_detail::Rules c(why);
+  c.that(!global.empty(), "global", 0, "must name an NLopt algorithm")
+      .that(!local.empty(), "local", 0, "must name an NLopt algorithm")
+      .in("max_evals_global", max_evals_global, 1, 1e7)
+      .in("max_evals_local", max_evals_local, 1, 1e7)
+      .that(xtol_rel > 0.0 && xtol_rel < 1.0, "xtol_rel", xtol_rel, "must be in (0, 1)");
+  return c.ok();
+}

@@ -16,6 +16,7 @@
 #include <memory>
 #include <set>
 
+#include "../valid_rules.hpp"
 #include "internal.hpp"
 #include "springopt/design_space.hpp"
 #include "springopt/front_selection.hpp"
@@ -132,3 +133,20 @@ std::vector<std::size_t> run_nsga2(const SearchSpec& s, Archive& a) {
 }
 
 }  // namespace springopt::search_detail
+
+// The settings' rules (search.hpp; docs/SEARCH.md), checked by run_search through the table of
+// strategies (strategies.cpp).
+bool springopt::Nsga2Spec::valid(std::string* why) const {
+  valid_detail::Rules c(why);
+  c.that(population >= 8 && population <= 4096 && population % 4 == 0, "population", population,
+         "must be a multiple of 4 in [8, 4096]")
+      .in("max_evaluations", max_evaluations, 1, 1e7)
+      .that(max_evaluations >= population, "max_evaluations", max_evaluations,
+            "must be at least population (the initial population is evaluated whole)")
+      .in("max_generations", max_generations, 1, 1e6)
+      .that(cr >= 0.0 && cr < 1.0, "cr", cr, "must be in [0, 1)")
+      .that(eta_c >= 1.0 && eta_c < 100.0, "eta_c", eta_c, "must be in [1, 100)")
+      .in("m", m, 0.0, 1.0)
+      .that(eta_m >= 1.0 && eta_m < 100.0, "eta_m", eta_m, "must be in [1, 100)");
+  return c.ok();
+}

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "../valid_rules.hpp"
 #include "internal.hpp"
 #include "springopt/design_space.hpp"
 
@@ -72,3 +73,12 @@ std::vector<std::size_t> run_staged(const SearchSpec& s, Archive& a) {
 }
 
 }  // namespace springopt::search_detail
+
+// The settings' rules (search.hpp; docs/SEARCH.md), checked by run_search through the table of
+// strategies (strategies.cpp).
+bool springopt::StagedSettings::valid(std::string* why) const {
+  valid_detail::Rules c(why);
+  c.that(!stages.empty(), "stages", 0, "must hold at least one stage");
+  for (const Stage& st : stages) c.that(!st.vary.empty(), "stages", 0, "each stage must vary at least one variable");
+  return c.ok();
+}

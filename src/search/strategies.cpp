@@ -6,6 +6,25 @@
 #include "springopt/valid.hpp"
 
 namespace springopt::search_detail {
+
+// ---- The strategies, one file each: run_NAME(const SearchSpec&, Archive&) proposes designs,
+// adds them to the archive and returns the candidates of the final selection, recording its
+// stage(s), its record and its stop in the outcome.
+
+/// Every design of the space (product series or stock list), this shard's share only.
+std::vector<std::size_t> run_enumerate(const SearchSpec& s, Archive& a);
+/// The paper's staged search: each stage varies some parameters over the series and takes
+/// the others from the previous stage's selection (docs/SEARCH.md, "Staged").
+std::vector<std::size_t> run_staged(const SearchSpec& s, Archive& a);
+/// The continuous search (docs/SEARCH.md, "NLopt"): per material a global then a local
+/// phase, then the snapped catalogue neighbours are evaluated exactly; each material's
+/// record goes to outcome().record (NloptRecord).
+std::vector<std::size_t> run_nlopt(const SearchSpec& s, Archive& a);
+/// Seeded NSGA-II over a product or stock space (docs/SEARCH.md, "NSGA-II"): the
+/// variables are the space's (DesignSpace::decode), so every child is a catalogue design;
+/// its history goes to outcome().record (Nsga2Record).
+std::vector<std::size_t> run_nsga2(const SearchSpec& s, Archive& a);
+
 namespace {
 
 template <class Settings>
