@@ -92,7 +92,7 @@ void bind_study(pyb::module_& m) {
       .def_property_readonly("explanation", [](const PyResults& r) { return r.res.outcome.explanation; }, "why the selection is what it is")
       .def_property_readonly("objectives", [](const PyResults& r) {
         pyb::list l;
-        for (const Objective& o : r.res.study.objectives) l.append(pyb::make_tuple(o.figure, o.maximise ? "max" : "min"));
+        for (const Objective& o : r.res.study.objectives) l.append(pyb::make_tuple(o.figure.name(), o.maximise ? "max" : "min"));
         return l;
       }, "[(figure, 'max' | 'min')] of the front")
       .def_property_readonly("stages", [](const PyResults& r) { return r.part("stages"); },

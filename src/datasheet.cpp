@@ -16,8 +16,8 @@ const CheckResult* find_check(const Evaluation& e, const char* name) {
 }
 
 // value/limit of a check that was evaluated (pass or fail); NaN otherwise.
-double utilisation(const Evaluation& e, const char* name) {
-  const CheckResult* c = find_check(e, name);
+double utilisation(const Evaluation& e, Check id) {
+  const CheckResult* c = find_check(e, check_def(id).name);
   if (!c || c->status == CheckResult::Status::not_evaluable || !(c->limit > 0.0)) return Datasheet::kNaN;
   return c->value / c->limit;
 }
@@ -57,9 +57,9 @@ Datasheet datasheet(const Problem& p, const Evaluation& e) {
     ds.F_max_theta = w.max_axial_force_pose.theta;
   }
   ds.mass_g = 1e3 * e.mass;
-  ds.stress_utilisation = utilisation(e, "shear_stress_en");
-  ds.stress_utilisation_model = utilisation(e, "shear_stress_model");
-  ds.solid_stress_utilisation = utilisation(e, "solid_stress");
+  ds.stress_utilisation = utilisation(e, Check::shear_stress_en);
+  ds.stress_utilisation_model = utilisation(e, Check::shear_stress_model);
+  ds.solid_stress_utilisation = utilisation(e, Check::solid_stress);
   ds.tolerance_grade = grade_of(p);
   ds.tolerance_note =
       "the figures are computed at the nominal dimensions; EN 15800 grade " + std::to_string(ds.tolerance_grade) +

@@ -35,7 +35,7 @@ std::string percent(double x) { return num(100.0 * x, 3) + " %"; }
 std::string verdict_design_text(const Design& d) { return design_text(d, 10); }
 
 // The default sense of a figure: the problem's selection criterion on it, else "max".
-bool default_maximise(const SearchSpec& s, const std::string& figure) {
+bool default_maximise(const SearchSpec& s, const FigureRef& figure) {
   for (const Criterion& c : s.selection.criteria)
       if (c.figure == figure) return c.maximise;
   return true;
@@ -133,8 +133,8 @@ std::string label(const SearchOutcome& out, std::optional<std::size_t> i) {
 // The gap between a design's value and the best one, and what the tie rule allows.
 std::string margin_text(const Criterion& c, const Evaluation& a, const Evaluation& best,
                         const char* noun = "the best") {
-  const double va = figure(a, c.figure), vb = figure(best, c.figure);
-  if (std::isnan(va) || std::isnan(vb)) return c.figure + " undefined";
+  const double va = c.figure->value(a), vb = c.figure->value(best);
+  if (std::isnan(va) || std::isnan(vb)) return c.figure.name() + " undefined";
   const double gap = c.maximise ? vb - va : va - vb;  // >= 0: a is behind the best
   std::ostringstream m;
   m << num(std::abs(gap)) << " " << (gap >= 0 ? "behind" : "ahead of") << " " << noun << " ("
@@ -142,7 +142,7 @@ std::string margin_text(const Criterion& c, const Evaluation& a, const Evaluatio
   double allowed = std::numeric_limits<double>::quiet_NaN();
   switch (c.tie.kind) {
     case TieRule::Kind::none: allowed = 0.0; break;
-    case TieRule::Kind::error_estimate: allowed = figure_error(a, c.figure) + figure_error(best, c.figure); break;
+    case TieRule::Kind::error_estimate: allowed = c.figure->error_or_zero(a) + c.figure->error_or_zero(best); break;
     case TieRule::Kind::relative: allowed = c.tie.value * std::max(std::abs(va), std::abs(vb)); break;
     case TieRule::Kind::absolute: allowed = c.tie.value; break;
     default: break;
@@ -155,7 +155,7 @@ std::string margin_text(const Criterion& c, const Evaluation& a, const Evaluatio
 std::size_t best_of(const View& v, const SearchOutcome& out, const Criterion& c) {
   std::size_t best = v.candidates.front();
   for (std::size_t i : v.candidates) {
-    const double x = figure(out.evaluations[i], c.figure), b = figure(out.evaluations[best], c.figure);
+    const double x = c.figure->value(out.evaluations[i]), b = c.figure->value(out.evaluations[best]);
     if (!std::isnan(x) && (std::isnan(b) || (c.maximise ? x > b : x < b))) best = i;
   }
   return best;
@@ -210,11 +210,11 @@ std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, cons
         r = membership(e, out, v, id);
         if (id && v.sel.selected != SelectionResult::npos && !rule.criteria.empty()) {
           const Criterion& c0 = rule.criteria.front();
-          r.margin = c0.figure + " " + margin_text(c0, out.evaluations[*id], out.evaluations[v.sel.selected], "the selected design");
+          r.margin = c0.figure.name() + " " + margin_text(c0, out.evaluations[*id], out.evaluations[v.sel.selected], "the selected design");
         }
         std::string crit;
         for (const Criterion& cr : rule.criteria)
-          crit += (crit.empty() ? "" : ", then ") + cr.figure + " (" + (cr.maximise ? "max" : "min") + ", tie " + describe_tie(cr.tie) + ")";
+          crit += (crit.empty() ? "" : ", then ") + cr.figure.name() + " (" + (cr.maximise ? "max" : "min") + ", tie " + describe_tie(cr.tie) + ")";
         r.rule = "lexicographic: " + crit + " over " + std::to_string(v.candidates.size()) + " admissible designs of the " + v.name;
         break;
       }
@@ -223,11 +223,11 @@ std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, cons
         const std::size_t best = best_of(v, out, c);
         const Evaluation& a = out.evaluations[*id];
         const Evaluation& b = out.evaluations[best];
-        r.expected = label(out, id) + " within the margin of the best on " + e.figure;
-        r.found = e.figure + " = " + num(figure(a, e.figure)) + "; best " + num(figure(b, e.figure)) + " at " + label(out, best);
+        r.expected = label(out, id) + " within the margin of the best on " + e.figure.name();
+        r.found = e.figure.name() + " = " + num(e.figure->value(a)) + "; best " + num(e.figure->value(b)) + " at " + label(out, best);
         r.margin = margin_text(c, a, b);
         r.holds = ties_on(c, a, b);
-        r.rule = e.figure + " (" + (c.maximise ? "max" : "min") + ") ties with the best " + describe_tie(c.tie) +
+        r.rule = e.figure.name() + " (" + (c.maximise ? "max" : "min") + ") ties with the best " + describe_tie(c.tie) +
                  ", best over the " + std::to_string(v.candidates.size()) + " admissible designs of the " + v.name;
         break;
       }
@@ -238,16 +238,16 @@ std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, cons
         double worst_gap = -1.0;
         for (std::size_t i : v.candidates) {
           if (ties_on(c, out.evaluations[i], out.evaluations[best])) ++tied;
-          const double gap = std::abs(figure(out.evaluations[i], e.figure) - figure(out.evaluations[best], e.figure));
+          const double gap = std::abs(e.figure->value(out.evaluations[i]) - e.figure->value(out.evaluations[best]));
           if (gap > worst_gap) worst_gap = gap, worst = i;
         }
-        r.expected = "all " + std::to_string(v.candidates.size()) + " admissible designs of the " + v.name + " tie on " + e.figure;
+        r.expected = "all " + std::to_string(v.candidates.size()) + " admissible designs of the " + v.name + " tie on " + e.figure.name();
         r.found = std::to_string(tied) + " of " + std::to_string(v.candidates.size()) + " tie with the best, " +
-                  label(out, best) + " with " + num(figure(out.evaluations[best], e.figure));
+                  label(out, best) + " with " + num(e.figure->value(out.evaluations[best]));
         r.margin = "farthest " + label(out, worst) + ": " + margin_text(c, out.evaluations[worst], out.evaluations[best]);
         r.holds = (tied == v.candidates.size()) == e.is;
         if (!e.is) r.expected = "not " + r.expected;
-        r.rule = e.figure + " (" + (c.maximise ? "max" : "min") + ") ties with the best " + describe_tie(c.tie);
+        r.rule = e.figure.name() + " (" + (c.maximise ? "max" : "min") + ") ties with the best " + describe_tie(c.tie);
         break;
       }
       case Kind::passes_checks: {
@@ -276,9 +276,9 @@ std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, cons
         break;
       }
       case Kind::figure_range: {
-        const double x = figure(out.evaluations[*id], e.figure);
-        r.expected = e.figure + " of " + label(out, id) + " in [" + (e.min ? num(*e.min) : "-inf") + ", " + (e.max ? num(*e.max) : "inf") + "]";
-        r.found = e.figure + " = " + num(x, 9);
+        const double x = e.figure->value(out.evaluations[*id]);
+        r.expected = e.figure.name() + " of " + label(out, id) + " in [" + (e.min ? num(*e.min) : "-inf") + ", " + (e.max ? num(*e.max) : "inf") + "]";
+        r.found = e.figure.name() + " = " + num(x, 9);
         const double below = e.min ? x - *e.min : INFINITY, above = e.max ? *e.max - x : INFINITY;
         r.margin = std::isnan(x) ? "undefined" : "distance to the nearer bound " + num(std::min(below, above));
         r.holds = !std::isnan(x) && below >= 0 && above >= 0;

@@ -13,18 +13,22 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// value / limit of a maker's check, NaN when it is absent or not evaluable.
-double check_ratio(const Evaluation& e, const char* name) {
+const CheckResult* find_result(const Evaluation& e, Check id) {
+  const char* name = check_def(id).name;
   for (const CheckResult& c : e.checks)
-    if (c.name == name)
-      return c.status == CheckResult::Status::not_evaluable || !(c.limit > 0.0) ? kNaN : c.value / c.limit;
-  return kNaN;
+    if (c.name == name) return &c;
+  return nullptr;
 }
 
-double check_value(const Evaluation& e, const char* name) {
-  for (const CheckResult& c : e.checks)
-    if (c.name == name) return c.value;
-  return kNaN;
+// value / limit of a maker's check, NaN when it is absent or not evaluable.
+double check_ratio(const Evaluation& e, Check id) {
+  const CheckResult* c = find_result(e, id);
+  return !c || c->status == CheckResult::Status::not_evaluable || !(c->limit > 0.0) ? kNaN : c->value / c->limit;
+}
+
+double check_value(const Evaluation& e, Check id) {
+  const CheckResult* c = find_result(e, id);
+  return c ? c->value : kNaN;
 }
 
 double zero(const Evaluation&) { return 0.0; }
@@ -38,61 +42,79 @@ std::array<double, 2> interval(const FigureInterval& i) { return {i.lo, i.hi}; }
 
 }  // namespace
 
-// One row per figure: name, unit, definition, value, error (nullptr: no estimate).
+// One row per figure: name, unit, definition, screening (how the coarse pass's value stands to
+// the full one's: a minimum over the feasible samples can only fall as samples are added, a
+// maximum only rise), storage, value, error (nullptr: no estimate), tolerance interval
+// (nullptr: none), restore (a stored figure's reader).
 const std::vector<FigureDef>& figure_table() {
+  using D = Dependence;
+  using S = Storage;
   static const std::vector<FigureDef> table = [] {
     std::vector<FigureDef> t = {
-      {"A_w", "m*rad", "area of the wrench-feasible workspace in the (theta, y) plane",
+      {"A_w", "m*rad", "area of the wrench-feasible workspace in the (theta, y) plane", D::unordered, S::derived,
        [](const Evaluation& e) { return e.workspace.A_w; }, [](const Evaluation& e) { return e.workspace.A_w_error; },
        [](const Evaluation& e) { return interval(tol_A_w(e)); }},
-      {"A_xy", "m^2", "area swept by the platform centre O2 in the x-y plane",
+      {"A_xy", "m^2", "area swept by the platform centre O2 in the x-y plane", D::unordered, S::derived,
        [](const Evaluation& e) { return e.workspace.A_xy; }, [](const Evaluation& e) { return e.workspace.A_xy_error; },
        [](const Evaluation& e) { return interval(tol_A_xy(e)); }},
+      // The coarse pass has no local search: its min_fJ is the smallest sample.
       {"min_fJ", "f_J", "smallest joint stiffness index f_J over the workspace (sampled, then a local search)",
-       [](const Evaluation& e) { return e.workspace.min_fJ; }, nullptr,
+       D::sample_min, S::derived, [](const Evaluation& e) { return e.workspace.min_fJ; }, nullptr,
        [](const Evaluation& e) { return interval(tol_min_fJ(e)); }},
-      {"fJ_mean", "f_J", "area-weighted mean of f_J over the workspace (column scan)",
-       [](const Evaluation& e) { return e.stats.fJ_mean; }, [](const Evaluation& e) { return e.stats.fJ_mean_error; }},
+      // The stats are not computed by the coarse pass (they cost more than it): unordered.
+      {"fJ_mean", "f_J", "area-weighted mean of f_J over the workspace (column scan)", D::unordered, S::stored,
+       [](const Evaluation& e) { return e.stats.fJ_mean; }, [](const Evaluation& e) { return e.stats.fJ_mean_error; },
+       nullptr, [](Evaluation& e, double v, double err) { e.stats.fJ_mean = v, e.stats.fJ_mean_error = err; }},
       {"fJ_p10", "f_J", "10th percentile of f_J by area: f_J is at least this on 90 % of the workspace",
-       [](const Evaluation& e) { return e.stats.fJ_p10; }, nullptr},
-      {"theta_range", "rad", "max theta - min theta over the workspace (ends bisected)",
-       [](const Evaluation& e) { return e.stats.theta_range; }, [](const Evaluation& e) { return e.stats.theta_range_error; }},
-      {"y_range", "m", "max y - min y over the workspace",
-       [](const Evaluation& e) { return e.stats.y_range; }, [](const Evaluation& e) { return e.stats.y_range_error; }},
-      {"A_w_error", "m*rad", "error estimate of A_w", [](const Evaluation& e) { return e.workspace.A_w_error; }, nullptr},
-      {"A_xy_error", "m^2", "error estimate of A_xy", [](const Evaluation& e) { return e.workspace.A_xy_error; }, nullptr},
-      {"y_feasible_min", "m", "smallest y of a feasible sample",
+       D::unordered, S::stored, [](const Evaluation& e) { return e.stats.fJ_p10; }, nullptr, nullptr,
+       [](Evaluation& e, double v, double) { e.stats.fJ_p10 = v; }},
+      {"theta_range", "rad", "max theta - min theta over the workspace (ends bisected)", D::unordered, S::stored,
+       [](const Evaluation& e) { return e.stats.theta_range; }, [](const Evaluation& e) { return e.stats.theta_range_error; },
+       nullptr, [](Evaluation& e, double v, double err) { e.stats.theta_range = v, e.stats.theta_range_error = err; }},
+      {"y_range", "m", "max y - min y over the workspace", D::unordered, S::stored,
+       [](const Evaluation& e) { return e.stats.y_range; }, [](const Evaluation& e) { return e.stats.y_range_error; },
+       nullptr, [](Evaluation& e, double v, double err) { e.stats.y_range = v, e.stats.y_range_error = err; }},
+      {"A_w_error", "m*rad", "error estimate of A_w", D::unordered, S::derived,
+       [](const Evaluation& e) { return e.workspace.A_w_error; }, nullptr},
+      {"A_xy_error", "m^2", "error estimate of A_xy", D::unordered, S::derived,
+       [](const Evaluation& e) { return e.workspace.A_xy_error; }, nullptr},
+      {"y_feasible_min", "m", "smallest y of a feasible sample", D::sample_min, S::derived,
        [](const Evaluation& e) { return e.workspace.y_feasible_min; }, nullptr},
-      {"max_compression_force", "N", "largest spring compression -f_y over the feasible samples",
-       [](const Evaluation& e) { return e.workspace.max_compression_force; }, nullptr},
-      {"max_tension", "N", "peak cable tension over the feasible samples (sizes the motors)",
+      {"max_compression_force", "N", "largest spring compression -f_y over the feasible samples", D::sample_max,
+       S::derived, [](const Evaluation& e) { return e.workspace.max_compression_force; }, nullptr},
+      {"max_tension", "N", "peak cable tension over the feasible samples (sizes the motors)", D::sample_max, S::derived,
        [](const Evaluation& e) { return e.workspace.max_tension; }, nullptr},
-      {"stress_utilisation", "1",
+      {"stress_utilisation", "1",  // tau_k at the largest compression
        "tau_k / tau_zul: EN 13906-1 corrected shear stress at the largest compression over the workspace, over 0.5 R_m",
-       [](const Evaluation& e) { return check_ratio(e, "shear_stress_en"); }, nullptr},
+       D::sample_max, S::derived, [](const Evaluation& e) { return check_ratio(e, Check::shear_stress_en); }, nullptr},
       {"stress_utilisation_model", "1",
        "k tau_eq / tau_zul: largest per-coil model stress over the workspace (Bergstraesser-corrected) over 0.5 R_m",
-       [](const Evaluation& e) { return check_ratio(e, "shear_stress_model"); }, nullptr},
+       D::sample_max, S::derived, [](const Evaluation& e) { return check_ratio(e, Check::shear_stress_model); }, nullptr},
       {"solid_margin", "m", "smallest inner-side length of the spring over the workspace minus the solid length L_c",
-       [](const Evaluation& e) { return check_value(e, "working_length_inner") - check_value(e, "solid_length"); },
+       D::sample_min, S::derived,
+       [](const Evaluation& e) {
+         return check_value(e, Check::working_length_inner) - check_value(e, Check::solid_length);
+       },
        nullptr},
-      {"mass", "kg", "rho pi r^2 2 pi R n_t with n_t = n + end coils (wire volume times density)",
-       [](const Evaluation& e) { return e.mass; }, zero},
-      {"n", "1", "active coils", [](const Evaluation& e) { return static_cast<double>(e.design.n); }, zero},
-      {"R", "m", "mean coil radius", [](const Evaluation& e) { return e.design.R; }, zero},
-      {"r", "m", "wire radius", [](const Evaluation& e) { return e.design.r; }, zero},
-      {"material", "1", "material id", [](const Evaluation& e) { return static_cast<double>(e.design.material); }, zero},
+      {"mass", "kg", "rho pi r^2 2 pi R n_t with n_t = n + end coils (wire volume times density)", D::exact, S::stored,
+       [](const Evaluation& e) { return e.mass; }, zero, nullptr, [](Evaluation& e, double v, double) { e.mass = v; }},
+      {"n", "1", "active coils", D::exact, S::derived, [](const Evaluation& e) { return static_cast<double>(e.design.n); }, zero},
+      {"R", "m", "mean coil radius", D::exact, S::derived, [](const Evaluation& e) { return e.design.R; }, zero},
+      {"r", "m", "wire radius", D::exact, S::derived, [](const Evaluation& e) { return e.design.r; }, zero},
+      {"material", "1", "material id", D::exact, S::derived,
+       [](const Evaluation& e) { return static_cast<double>(e.design.material); }, zero},
       {"A_w_tol_lo", "m*rad", "least A_w over the manufacturing-tolerance box (worst case; needs /tolerances)",
-       [](const Evaluation& e) { return tol_A_w(e).lo; }, [](const Evaluation& e) { return tol_A_w(e).error; }},
-      {"A_w_tol_hi", "m*rad", "greatest A_w over the manufacturing-tolerance box (needs /tolerances)",
-       [](const Evaluation& e) { return tol_A_w(e).hi; }, [](const Evaluation& e) { return tol_A_w(e).error; }},
-      {"A_xy_tol_lo", "m^2", "least A_xy over the tolerance box (needs /tolerances)",
+       D::unordered, S::derived, [](const Evaluation& e) { return tol_A_w(e).lo; },
+       [](const Evaluation& e) { return tol_A_w(e).error; }},
+      {"A_w_tol_hi", "m*rad", "greatest A_w over the manufacturing-tolerance box (needs /tolerances)", D::unordered,
+       S::derived, [](const Evaluation& e) { return tol_A_w(e).hi; }, [](const Evaluation& e) { return tol_A_w(e).error; }},
+      {"A_xy_tol_lo", "m^2", "least A_xy over the tolerance box (needs /tolerances)", D::unordered, S::derived,
        [](const Evaluation& e) { return tol_A_xy(e).lo; }, [](const Evaluation& e) { return tol_A_xy(e).error; }},
-      {"A_xy_tol_hi", "m^2", "greatest A_xy over the tolerance box (needs /tolerances)",
+      {"A_xy_tol_hi", "m^2", "greatest A_xy over the tolerance box (needs /tolerances)", D::unordered, S::derived,
        [](const Evaluation& e) { return tol_A_xy(e).hi; }, [](const Evaluation& e) { return tol_A_xy(e).error; }},
-      {"min_fJ_tol_lo", "f_J", "least min_fJ over the tolerance box (needs /tolerances)",
+      {"min_fJ_tol_lo", "f_J", "least min_fJ over the tolerance box (needs /tolerances)", D::unordered, S::derived,
        [](const Evaluation& e) { return tol_min_fJ(e).lo; }, nullptr},
-      {"min_fJ_tol_hi", "f_J", "greatest min_fJ over the tolerance box (needs /tolerances)",
+      {"min_fJ_tol_hi", "f_J", "greatest min_fJ over the tolerance box (needs /tolerances)", D::unordered, S::derived,
        [](const Evaluation& e) { return tol_min_fJ(e).hi; }, nullptr},
     };
     // The geometry a designer thinks in, and a stock list's vendor figures (vendor.cpp).
@@ -122,20 +144,25 @@ const FigureDef& row(const std::string& name) {
 }
 }  // namespace
 
+std::array<double, 2> FigureDef::interval_of(const Evaluation& e) const {
+  if (interval) return interval(e);
+  const double v = value(e);
+  return {v, v};
+}
+
+FigureRef::FigureRef(const std::string& name) : name_(name), def_(&row(name)) {}
+
+const FigureDef& FigureRef::def() const {
+  if (!def_) throw std::logic_error("FigureRef: no figure (a constraint on a check has none)");
+  return *def_;
+}
+
 double figure(const Evaluation& e, const std::string& name) { return row(name).value(e); }
 
 bool figure_has_error(const std::string& name) { return row(name).error != nullptr; }
 
-double figure_error(const Evaluation& e, const std::string& name) {
-  const FigureDef& f = row(name);
-  return f.error ? f.error(e) : 0.0;
-}
+double figure_error(const Evaluation& e, const std::string& name) { return row(name).error_or_zero(e); }
 
-std::array<double, 2> figure_interval(const Evaluation& e, const std::string& name) {
-  const FigureDef& f = row(name);
-  if (f.interval) return f.interval(e);
-  const double v = f.value(e);
-  return {v, v};
-}
+std::array<double, 2> figure_interval(const Evaluation& e, const std::string& name) { return row(name).interval_of(e); }
 
 }  // namespace springopt

@@ -21,12 +21,12 @@ bool all_finite(const std::vector<double>& v) {
 
 std::vector<double> error_vector(const SearchSpec& s, const Evaluation& e) {
   std::vector<double> v;
-  for (const Objective& o : s.objectives) v.push_back(figure_error(e, o.figure));
+  for (const Objective& o : s.objectives) v.push_back(o.figure->error_or_zero(e));
   return v;
 }
 
 bool errors_known(const SearchSpec& s) {
-  return std::all_of(s.objectives.begin(), s.objectives.end(), [](const Objective& o) { return figure_has_error(o.figure); });
+  return std::all_of(s.objectives.begin(), s.objectives.end(), [](const Objective& o) { return (o.figure->error != nullptr); });
 }
 
 // Front (indices into `ids`) of the candidates with every objective defined.
@@ -48,7 +48,7 @@ std::vector<std::size_t> front_of(const SearchSpec& s, const std::vector<Evaluat
 
 std::string objectives_text(const SearchSpec& s) {
   std::string t;
-  for (const Objective& o : s.objectives) t += (t.empty() ? "" : ", ") + o.figure + (o.maximise ? " max" : " min");
+  for (const Objective& o : s.objectives) t += (t.empty() ? "" : ", ") + o.figure.name() + (o.maximise ? " max" : " min");
   return t;
 }
 
@@ -57,7 +57,7 @@ std::string objectives_text(const SearchSpec& s) {
 std::vector<double> objective_vector(const SearchSpec& s, const Evaluation& e) {
   std::vector<double> v;
   for (const Objective& o : s.objectives) {
-    const double f = figure(e, o.figure);
+    const double f = o.figure->value(e);
     v.push_back(std::isnan(f) ? -kInf : (o.maximise ? f : -f));
   }
   return v;
@@ -165,7 +165,7 @@ FrontSummary front_summary(const SearchSpec& s, const SearchOutcome& out) {
   } else {
     std::string none;
     for (const Objective& o : s.objectives)
-      if (!figure_has_error(o.figure)) none += (none.empty() ? "" : ", ") + o.figure;
+      if (!(o.figure->error != nullptr)) none += (none.empty() ? "" : ", ") + o.figure.name();
     f.epsilon_front_note = "no error estimate for " + none + " (docs/FIGURES.md)";
   }
   // Rank correlations of each pair of objectives (oriented: larger is better) over the
@@ -178,8 +178,8 @@ FrontSummary front_summary(const SearchSpec& s, const SearchOutcome& out) {
         if (std::isfinite(v[a]) && std::isfinite(v[b])) x.push_back(v[a]), y.push_back(v[b]);
       }
       FrontSummary::Correlation c;
-      c.a = s.objectives[a].figure;
-      c.b = s.objectives[b].figure;
+      c.a = s.objectives[a].figure.name();
+      c.b = s.objectives[b].figure.name();
       c.designs = x.size();
       const bool ok = x.size() >= 2;
       c.spearman = ok ? spearman(x, y) : NAN;

@@ -1,4 +1,4 @@
-// The maker's checks' names and the tensile-strength lookup (manufacturing.hpp); their JSON
+// The maker's checks' registry (check_table) and the tensile-strength lookup (manufacturing.hpp); their JSON
 // forms (check results, the /checks options, the tensile-strength catalogue) are in
 // src/io/manufacturing.cpp.
 #include <algorithm>
@@ -14,26 +14,73 @@ namespace springopt {
 using manufacturing_detail::format;
 // ---- Results ---------------------------------------------------------------------------
 
+// The check registry: one row per maker's check. The reason text (`rule`) is the rule in the
+// words of docs/MANUFACTURABILITY.md (the limit's symbol, not its number, which differs from
+// design to design); screening is how the coarse pass's value stands to the full one's
+// (screen.hpp): a minimum over the feasible samples can only fall as samples are added, a
+// maximum only rise.
+const std::vector<CheckDef>& check_table() {
+  using C = Check;
+  using D = Dependence;
+  static const std::vector<CheckDef> rows = {
+      {C::spring_index_min, "spring_index_min", "1", ">=", D::exact, "w = D/d >= 4 (EN 15800)", "EN 15800 Table 1", false, false},
+      {C::spring_index_max, "spring_index_max", "1", "<=", D::exact, "w = D/d <= 20 (EN 15800)", "EN 15800 Table 1", false, false},
+      {C::wire_diameter_min, "wire_diameter_min", "m", ">=", D::exact, "d >= 0.07 mm (EN 15800)", "EN 15800 Table 1", false, false},
+      {C::wire_diameter_max, "wire_diameter_max", "m", "<=", D::exact, "d <= 16 mm (EN 15800)", "EN 15800 Table 1", false, false},
+      {C::mean_diameter_min, "mean_diameter_min", "m", ">=", D::exact, "D >= 0.63 mm (EN 15800)", "EN 15800 Table 1", false, false},
+      {C::mean_diameter_max, "mean_diameter_max", "m", "<=", D::exact, "D <= 200 mm (EN 15800)", "EN 15800 Table 1", false, false},
+      {C::free_length_max, "free_length_max", "m", "<=", D::exact, "L0 <= 630 mm (EN 15800)", "EN 15800 Table 1", false, false},
+      {C::active_coils_min, "active_coils_min", "1", ">=", D::exact, "n >= 2 (EN 15800)", "EN 15800 Table 1", false, false},
+      {C::solid_length, "solid_length", "m", "<", D::exact, "L_c < L0 (EN 13906-1 9.10)", "EN 13906-1 9.10", false, true},
+      {C::pitch, "pitch", "m", ">", D::exact, "p > d", "none: geometry of the free spring (coils apart at L0)", false, false},
+      {C::working_length_axial, "working_length_axial", "m", ">=", D::sample_min,  // smallest centre-line length
+       "centre-line length >= L_n = L_c + S_a (EN 13906-1 9.9)", "EN 13906-1 9.9", false, false},
+      {C::working_length_inner, "working_length_inner", "m", ">=", D::sample_min,  // smallest inner-side length
+       "inner-side length >= L_n = L_c + S_a (EN 13906-1 9.9)", "EN 13906-1 9.9", false, true},
+      {C::buckling, "buckling", "m", "<=", D::sample_max,  // L0 − smallest centre-line length
+       "deflection <= s_K (EN 13906-1 9.14)", "EN 13906-1 9.14", true, false},
+      {C::natural_frequency, "natural_frequency", "Hz", ">=", D::exact,
+       "f_e >= min_natural_frequency (EN 13906-1 9.12)", "EN 13906-1 9.12", false, false},
+      {C::shear_stress_en, "shear_stress_en", "Pa", "<=", D::sample_max,  // at the largest compression
+       "tau_k <= 0.5 R_m (EN 13906-1 10.2)", "EN 13906-1 9.5 and 10.2", false, false},
+      {C::shear_stress_model, "shear_stress_model", "Pa", "<=", D::sample_max,  // the largest model stress
+       "k tau_eq <= 0.5 R_m (per-coil model)", "none: the per-coil model's stress against EN 13906-1 10.2's allowable", false, false},
+      {C::solid_stress, "solid_stress", "Pa", "<=", D::exact, "tau_kc <= 0.56 R_m (EN 13906-1 10.1.1)", "EN 13906-1 10.1.1", false, true},
+  };
+  return rows;
+}
+
+const CheckDef& check_def(Check c) { return check_table().at(static_cast<std::size_t>(c)); }
+
+const CheckDef* find_check_def(const std::string& name) {
+  const auto& t = check_table();
+  const auto it = std::find_if(t.begin(), t.end(), [&](const CheckDef& c) { return name == c.name; });
+  return it == t.end() ? nullptr : &*it;
+}
+
 const std::vector<std::string>& check_names() {
-  static const std::vector<std::string> names = {
-      "spring_index_min",     "spring_index_max",     "wire_diameter_min", "wire_diameter_max",
-      "mean_diameter_min",    "mean_diameter_max",    "free_length_max",   "active_coils_min",
-      "solid_length",         "pitch",                "working_length_axial",
-      "working_length_inner", "buckling",             "natural_frequency", "shear_stress_en",
-      "shear_stress_model",   "solid_stress"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const CheckDef& c : check_table()) out.push_back(c.name);
+    return out;
+  }();
   return names;
 }
 
 const std::vector<std::string>& default_constraint_checks() {
-  static const std::vector<std::string> names = {"solid_length", "working_length_inner", "solid_stress"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const CheckDef& c : check_table())
+      if (c.default_constraint) out.push_back(c.name);
+    return out;
+  }();
   return names;
 }
 
 bool passes(const std::vector<CheckResult>& checks, const std::vector<std::string>& required) {
-  const auto& names = check_names();
   bool ok = true;
   for (const std::string& r : required) {
-    if (std::find(names.begin(), names.end(), r) == names.end())
+    if (!find_check_def(r))
       throw std::invalid_argument("passes: unknown check name \"" + r + "\"");
     const auto it = std::find_if(checks.begin(), checks.end(), [&](const CheckResult& c) { return c.name == r; });
     if (it == checks.end()) throw std::invalid_argument("passes: check \"" + r + "\" is not among the results");

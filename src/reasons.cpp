@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <map>
 
 #include "springopt/search.hpp"
 
@@ -17,29 +16,10 @@ std::string shortest(double x) {
 }
 
 
-// The rule of each check in the words of docs/MANUFACTURABILITY.md (the limit's symbol, not
-// its number, which differs from design to design).
+// The rule of a check: its registry row's reason text (CheckDef::rule).
 std::string check_rule(const CheckResult& c) {
-  static const std::map<std::string, std::string> rules = {
-      {"spring_index_min", "w = D/d >= 4 (EN 15800)"},
-      {"spring_index_max", "w = D/d <= 20 (EN 15800)"},
-      {"wire_diameter_min", "d >= 0.07 mm (EN 15800)"},
-      {"wire_diameter_max", "d <= 16 mm (EN 15800)"},
-      {"mean_diameter_min", "D >= 0.63 mm (EN 15800)"},
-      {"mean_diameter_max", "D <= 200 mm (EN 15800)"},
-      {"free_length_max", "L0 <= 630 mm (EN 15800)"},
-      {"active_coils_min", "n >= 2 (EN 15800)"},
-      {"solid_length", "L_c < L0 (EN 13906-1 9.10)"},
-      {"pitch", "p > d"},
-      {"working_length_axial", "centre-line length >= L_n = L_c + S_a (EN 13906-1 9.9)"},
-      {"working_length_inner", "inner-side length >= L_n = L_c + S_a (EN 13906-1 9.9)"},
-      {"buckling", "deflection <= s_K (EN 13906-1 9.14)"},
-      {"natural_frequency", "f_e >= min_natural_frequency (EN 13906-1 9.12)"},
-      {"shear_stress_en", "tau_k <= 0.5 R_m (EN 13906-1 10.2)"},
-      {"shear_stress_model", "k tau_eq <= 0.5 R_m (per-coil model)"},
-      {"solid_stress", "tau_kc <= 0.56 R_m (EN 13906-1 10.1.1)"}};
-  const auto it = rules.find(c.name);
-  return c.name + ": " + (it != rules.end() ? it->second : "value " + c.relation + " limit");
+  const CheckDef* def = find_check_def(c.name);
+  return c.name + ": " + (def ? def->rule : "value " + c.relation + " limit");
 }
 
 Exclusion of_check(const CheckResult& c, const std::string& kind, const std::string& source) {
@@ -103,16 +83,16 @@ std::vector<Exclusion> exclusions(const SearchSpec& s, const Evaluation& e) {
           out.push_back(of_check(*r, c.is_default ? "default_check" : "check", c.source));
       continue;
     }
-    const double v = figure(e, c.figure);
+    const double v = c.figure->value(e);
     if (c.at_least ? v >= c.value : v <= c.value) continue;
     Exclusion x;
     x.kind = "figure";
-    x.name = c.figure;
+    x.name = c.figure.name();
     x.value = v;
     x.limit = c.value;
     x.relation = c.at_least ? ">=" : "<=";
     x.status = std::isnan(v) ? "undefined" : "fail";
-    x.rule = c.figure + " " + x.relation + " " + shortest(c.value);
+    x.rule = c.figure.name() + " " + x.relation + " " + shortest(c.value);
     x.source = c.source;
     out.push_back(x);
   }

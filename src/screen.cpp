@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 
 #include "springopt/figures.hpp"
@@ -11,60 +10,6 @@ namespace springopt {
 namespace {
 
 using D = Dependence;
-
-// What each figure is (src/figures.cpp). A minimum over the feasible samples can only fall
-// as samples are added, a maximum only rise. The stats (fJ_mean, fJ_p10, θ and y range)
-// are not computed by the coarse pass (they cost more than it), so they are unordered.
-const std::map<std::string, D>& figure_dependences() {
-  static const std::map<std::string, D> m = {
-      {"min_fJ", D::sample_min},  // the coarse pass has no local search: the smallest sample
-      {"y_feasible_min", D::sample_min},
-      {"solid_margin", D::sample_min},  // smallest inner-side length − L_c
-      {"max_compression_force", D::sample_max},
-      {"max_tension", D::sample_max},
-      {"stress_utilisation", D::sample_max},        // τ_k / τ_zul at the largest compression
-      {"stress_utilisation_model", D::sample_max},  // largest model stress / τ_zul
-      {"mass", D::exact},
-      {"n", D::exact},
-      {"R", D::exact},
-      {"r", D::exact},
-      {"material", D::exact},
-      {"OD", D::exact},
-      {"ID", D::exact},
-      {"D", D::exact},
-      {"d", D::exact},
-      {"L0", D::exact},
-      {"price", D::exact},
-      {"stock", D::exact},
-      {"rate_published", D::exact},
-      {"rate_model", D::exact},
-      {"rate_deviation", D::exact},
-  };
-  return m;
-}
-
-// What each maker's check's value is (src/manufacturing.cpp, spring_checks).
-const std::map<std::string, D>& check_dependences() {
-  static const std::map<std::string, D> m = {
-      {"spring_index_min", D::exact},       {"spring_index_max", D::exact},
-      {"wire_diameter_min", D::exact},      {"wire_diameter_max", D::exact},
-      {"mean_diameter_min", D::exact},      {"mean_diameter_max", D::exact},
-      {"free_length_max", D::exact},        {"active_coils_min", D::exact},
-      {"solid_length", D::exact},           {"pitch", D::exact},
-      {"natural_frequency", D::exact},      {"solid_stress", D::exact},
-      {"working_length_axial", D::sample_min},  // smallest centre-line length ≥ L_n
-      {"working_length_inner", D::sample_min},  // smallest inner-side length ≥ L_n
-      {"buckling", D::sample_max},              // L0 − smallest centre-line length ≤ s_K
-      {"shear_stress_en", D::sample_max},       // at the largest compression
-      {"shear_stress_model", D::sample_max},    // the largest model stress
-  };
-  return m;
-}
-
-D lookup(const std::map<std::string, D>& m, const std::string& name) {
-  const auto it = m.find(name);
-  return it == m.end() ? D::unordered : it->second;
-}
 
 // A check's verdict is certain when its value is exact, or when it fails in the direction
 // more samples can only worsen: a minimum below its "≥" limit, a maximum above its "≤" limit.
@@ -83,8 +28,8 @@ bool certain(const CheckResult& c) {
 // on the same side of the limit as the coarse one by the order of the two (a minimum can
 // only fall: a fail of "≥" and a pass of "≤" stay).
 bool certain(const FigureConstraint& c, const Evaluation& e) {
-  const double v = figure(e, c.figure);
-  const D dep = figure_dependence(c.figure);
+  const double v = c.figure->value(e);
+  const D dep = c.figure->screening;
   if (dep == D::exact) return true;
   if (!std::isfinite(v) || dep == D::unordered) return false;
   const bool pass = c.at_least ? v >= c.value : v <= c.value;
@@ -98,8 +43,15 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-Dependence figure_dependence(const std::string& figure) { return lookup(figure_dependences(), figure); }
-Dependence check_dependence(const std::string& check) { return lookup(check_dependences(), check); }
+Dependence figure_dependence(const std::string& figure) {
+  const FigureDef* f = find_figure(figure);
+  return f ? f->screening : D::unordered;
+}
+
+Dependence check_dependence(const std::string& check) {
+  const CheckDef* c = find_check_def(check);
+  return c ? c->screening : D::unordered;
+}
 
 bool excluded_for_certain(const SearchSpec& s, const Evaluation& coarse) {
   if (!coarse.workspace.coarse || !coarse.workspace.nominal_roots) return false;
@@ -114,7 +66,7 @@ bool excluded_for_certain(const SearchSpec& s, const Evaluation& coarse) {
       continue;
     }
     if (!certain(c, coarse)) return false;
-    const double v = figure(coarse, c.figure);
+    const double v = c.figure->value(coarse);
     fails = fails || !(c.at_least ? v >= c.value : v <= c.value);
   }
   return fails;

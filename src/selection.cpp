@@ -50,7 +50,7 @@ void check_inputs(const SelectionRule& rule, const std::vector<std::vector<doubl
     throw std::invalid_argument("select: " + std::to_string(errors.size()) + " error vectors for " +
                                 std::to_string(nc) + " criteria (give none or one per criterion)");
   for (std::size_t c = 0; c < nc; ++c) {
-    const std::string crit = "select: criterion " + std::to_string(c) + " (" + rule.criteria[c].figure + ")";
+    const std::string crit = "select: criterion " + std::to_string(c) + " (" + rule.criteria[c].figure.name() + ")";
     if (values[c].size() != n)
       throw std::invalid_argument(crit + " has " + std::to_string(values[c].size()) + " values, criterion 0 has " +
                                   std::to_string(n));
@@ -103,7 +103,7 @@ SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<
   auto id = [&](std::size_t i) { return ids.empty() ? i : ids[i]; };  // how the explanation names design i
   for (std::size_t c = 0; c < rule.criteria.size(); ++c) {
     if (rule.criteria[c].tie.kind != Kind::tolerance) continue;
-    const std::string crit = "select: criterion " + std::to_string(c) + " (" + rule.criteria[c].figure + ")";
+    const std::string crit = "select: criterion " + std::to_string(c) + " (" + rule.criteria[c].figure.name() + ")";
     if (intervals.size() != rule.criteria.size() || intervals[c].size() != values[c].size())
       throw std::invalid_argument(crit + ": a tolerance tie needs one interval per design");
     for (std::size_t i = 0; i < values[c].size(); ++i) {
@@ -147,7 +147,7 @@ SelectionResult select(const SelectionRule& rule, const std::vector<std::vector<
     std::vector<std::size_t> tied;
     for (std::size_t i : candidates)
       if (tie(c, i, leader)) tied.push_back(i);
-    text << "Criterion " << c + 1 << ", " << cr.figure << " (" << (cr.maximise ? "max" : "min")
+    text << "Criterion " << c + 1 << ", " << cr.figure.name() << " (" << (cr.maximise ? "max" : "min")
          << "): leader design " << id(leader) << " with " << g6(values[c][leader]) << "; "
          << tied.size() << " of " << candidates.size() << (candidates.size() == 1 ? " candidate" : " candidates")
          << (tied.size() == 1 ? " ties" : " tie") << " with it " << describe(cr.tie) << ".\n";

@@ -58,10 +58,10 @@ std::vector<FigureMargin> margins(const SearchSpec& s, const Evaluation& a, cons
         crit.push_back({o.figure, o.maximise, {s.selection.epsilon_front ? TieRule::Kind::error_estimate : TieRule::Kind::none, 0.0}});
   std::vector<FigureMargin> m;
   for (const Criterion& c : crit) {
-    const double va = figure(a, c.figure), vb = figure(b, c.figure);
+    const double va = c.figure->value(a), vb = c.figure->value(b);
     const double d = va - vb;
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    m.push_back({c.figure, std::isfinite(d) ? d : nan, std::isfinite(d) && vb != 0.0 ? d / std::abs(vb) : nan, ties_on(c, a, b)});
+    m.push_back({c.figure.name(), std::isfinite(d) ? d : nan, std::isfinite(d) && vb != 0.0 ? d / std::abs(vb) : nan, ties_on(c, a, b)});
   }
   return m;
 }

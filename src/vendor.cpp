@@ -116,18 +116,21 @@ double exact(const Evaluation&) { return 0.0; }
 }  // namespace
 
 const std::vector<FigureDef>& vendor_figures() {
+  // Each is a number of the design or its stock-list row: the coarse pass gives the same.
+  constexpr Dependence kExact = Dependence::exact;
+  constexpr Storage kDerived = Storage::derived;
   static const std::vector<FigureDef> rows = {
-      {"OD", "m", "outside diameter 2R + 2r", [](const Evaluation& e) { return 2.0 * (e.design.R + e.design.r); }, exact},
-      {"ID", "m", "inside diameter 2R - 2r", [](const Evaluation& e) { return 2.0 * (e.design.R - e.design.r); }, exact},
-      {"D", "m", "mean coil diameter 2R", [](const Evaluation& e) { return 2.0 * e.design.R; }, exact},
-      {"d", "m", "wire diameter 2r", [](const Evaluation& e) { return 2.0 * e.design.r; }, exact},
-      {"L0", "m", "free length (the spring's H0)", [](const Evaluation& e) { return e.spring.H0; }, exact},
-      {"price", "currency", "the stock list's price of the part (NaN without one)", datum<&VendorData::price>, exact},
-      {"stock", "1", "the stock list's units in stock (NaN without)", datum<&VendorData::stock>, exact},
-      {"rate_published", "N/m", "the stock list's published rate (NaN without)", datum<&VendorData::rate>, exact},
-      {"rate_model", "N/m", "axial rate G d^4 / (8 D^3 n) of the straight spring",
+      {"OD", "m", "outside diameter 2R + 2r", kExact, kDerived, [](const Evaluation& e) { return 2.0 * (e.design.R + e.design.r); }, exact},
+      {"ID", "m", "inside diameter 2R - 2r", kExact, kDerived, [](const Evaluation& e) { return 2.0 * (e.design.R - e.design.r); }, exact},
+      {"D", "m", "mean coil diameter 2R", kExact, kDerived, [](const Evaluation& e) { return 2.0 * e.design.R; }, exact},
+      {"d", "m", "wire diameter 2r", kExact, kDerived, [](const Evaluation& e) { return 2.0 * e.design.r; }, exact},
+      {"L0", "m", "free length (the spring's H0)", kExact, kDerived, [](const Evaluation& e) { return e.spring.H0; }, exact},
+      {"price", "currency", "the stock list's price of the part (NaN without one)", kExact, kDerived, datum<&VendorData::price>, exact},
+      {"stock", "1", "the stock list's units in stock (NaN without)", kExact, kDerived, datum<&VendorData::stock>, exact},
+      {"rate_published", "N/m", "the stock list's published rate (NaN without)", kExact, kDerived, datum<&VendorData::rate>, exact},
+      {"rate_model", "N/m", "axial rate G d^4 / (8 D^3 n) of the straight spring", kExact, kDerived,
        [](const Evaluation& e) { return e.spring.G > 0.0 ? model_axial_rate(e.design, e.spring.G) : kNaN; }, exact},
-      {"rate_deviation", "1", "|rate_published / rate_model - 1| (NaN without a published rate)",
+      {"rate_deviation", "1", "|rate_published / rate_model - 1| (NaN without a published rate)", kExact, kDerived,
        [](const Evaluation& e) {
          for (const CheckResult& c : e.vendor_checks)
            if (c.name == "published_rate") return c.value;

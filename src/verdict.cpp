@@ -58,8 +58,8 @@ const FigureMargin* find_margin(const std::vector<FigureMargin>& m, const std::s
 std::string objective_margins(const SearchSpec& s, const std::vector<FigureMargin>& m) {
   std::string out;
   for (const Objective& o : s.objectives)
-    if (const FigureMargin* f = find_margin(m, o.figure))
-      out += (out.empty() ? "" : ", ") + o.figure + " " + num(f->difference, 3) + percent(f->relative);
+    if (const FigureMargin* f = find_margin(m, o.figure.name()))
+      out += (out.empty() ? "" : ", ") + o.figure.name() + " " + num(f->difference, 3) + percent(f->relative);
   return out.empty() ? "nothing the file records" : out;
 }
 

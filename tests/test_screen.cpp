@@ -130,7 +130,7 @@ SearchSpec with(std::vector<FigureConstraint> cs) {
 }
 FigureConstraint figure_at_least(const char* f, double v) { return {f, true, v, "", "", false}; }
 FigureConstraint figure_at_most(const char* f, double v) { return {f, false, v, "", "", false}; }
-FigureConstraint check(const char* c) { return {"", true, 0.0, c, "", false}; }
+FigureConstraint check(const char* c) { return {FigureRef(), true, 0.0, c, "", false}; }
 
 }  // namespace
 

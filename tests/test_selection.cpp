@@ -43,7 +43,7 @@ const char* kPaperRule = R"({
 /// A one-criterion rule.
 SelectionRule single(bool maximise, TieRule::Kind kind, double value = 0.0) {
   SelectionRule r;
-  r.criteria.push_back({"f", maximise, {kind, value}});
+  r.criteria.push_back({"fJ_mean", maximise, {kind, value}});
   return r;
 }
 
@@ -56,7 +56,7 @@ TEST(Select, ExactTiesAndIndexOrder) {
   EXPECT_EQ(r.selected, 1u);
   EXPECT_EQ(r.runner_up, std::optional<std::size_t>(2));
   EXPECT_EQ(r.explanation,
-            "Criterion 1, f (max): leader design 1 with 7; 2 of 4 candidates tie with it by exact equality.\n"
+            "Criterion 1, fJ_mean (max): leader design 1 with 7; 2 of 4 candidates tie with it by exact equality.\n"
             "Selected design 1; runner-up design 2.");
 }
 
@@ -67,7 +67,7 @@ TEST(Select, TheExplanationNamesDesignsByTheCallersIds) {
   EXPECT_EQ(r.optimal_set, (Indices{1, 2}));
   EXPECT_EQ(r.selected, 1u);
   EXPECT_EQ(r.explanation,
-            "Criterion 1, f (max): leader design 11 with 7; 2 of 4 candidates tie with it by exact equality.\n"
+            "Criterion 1, fJ_mean (max): leader design 11 with 7; 2 of 4 candidates tie with it by exact equality.\n"
             "Selected design 11; runner-up design 30.");
   EXPECT_THROW(select(single(true, TieRule::Kind::none), {{5, 7}}, {}, {}, {1, 2, 3}), std::invalid_argument);
 }
@@ -160,7 +160,7 @@ TEST(Select, NaNRanksLastForEitherSense) {
   EXPECT_EQ(all.selected, 0u);
   // NaN in the second criterion (e.g. min_fJ of an empty workspace) loses there.
   SelectionRule two = single(true, TieRule::Kind::none);
-  two.criteria.push_back({"g", true, {}});
+  two.criteria.push_back({"y_range", true, {}});
   const SelectionResult s = select(two, {{1, 1, 1}, {kNaN, 4, 5}}, {});
   EXPECT_EQ(s.ranking, (Indices{2, 1, 0}));
   EXPECT_EQ(s.tied_sets[0], (Indices{2, 1, 0}));
@@ -169,7 +169,7 @@ TEST(Select, NaNRanksLastForEitherSense) {
 
 TEST(Select, DeterministicWithIndexAndNextCriterionTieBreaking) {
   SelectionRule two = single(true, TieRule::Kind::none);
-  two.criteria.push_back({"g", false, {}});
+  two.criteria.push_back({"y_range", false, {}});
   // Identical designs: index order throughout.
   const SelectionResult same = select(two, {{1, 1, 1}, {2, 2, 2}}, {});
   EXPECT_EQ(same.ranking, (Indices{0, 1, 2}));
@@ -201,7 +201,7 @@ TEST(Select, SingleDesignAndUncalledResult) {
   EXPECT_EQ(one.selected, 0u);
   EXPECT_FALSE(one.runner_up.has_value());
   EXPECT_EQ(one.explanation,
-            "Criterion 1, f (min): leader design 0 with 3.5; 1 of 1 candidate ties with it by exact equality.\n"
+            "Criterion 1, fJ_mean (min): leader design 0 with 3.5; 1 of 1 candidate ties with it by exact equality.\n"
             "Selected design 0; no runner-up (only one design).");
   const SelectionResult none;
   EXPECT_EQ(none.selected, SelectionResult::npos);
@@ -225,7 +225,7 @@ TEST(Select, RejectsInconsistentInputs) {
   EXPECT_THROW(select(single(true, TieRule::Kind::relative, -1), {{1}}, {}), std::invalid_argument);
   EXPECT_THROW(select(single(true, TieRule::Kind::absolute, kNaN), {{1}}, {}), std::invalid_argument);
   SelectionRule ragged = plain;
-  ragged.criteria.push_back({"g", true, {}});
+  ragged.criteria.push_back({"y_range", true, {}});
   EXPECT_THROW(select(ragged, {{1, 2}, {1}}, {}), std::invalid_argument);
 }
 
@@ -242,9 +242,9 @@ TEST(ParseSelection, PaperRuleAndRoundTrip) {
   EXPECT_EQ(to_json(r), doc);
   // Every kind and sense; an omitted tie is written back as {"kind": "none"}.
   const json all = json::parse(R"({"rule": "lexicographic", "criteria": [
-      {"figure": "a", "sense": "min"},
-      {"figure": "b", "sense": "max", "tie": {"kind": "absolute", "value": 0.25}},
-      {"figure": "c", "sense": "min", "tie": {"kind": "relative", "value": 0}}]})");
+      {"figure": "fJ_p10", "sense": "min"},
+      {"figure": "theta_range", "sense": "max", "tie": {"kind": "absolute", "value": 0.25}},
+      {"figure": "A_xy", "sense": "min", "tie": {"kind": "relative", "value": 0}}]})");
   const SelectionRule s = parse(all);
   EXPECT_FALSE(s.criteria[0].maximise);
   EXPECT_EQ(s.criteria[0].tie.kind, TieRule::Kind::none);

@@ -48,7 +48,7 @@ struct Expectation {
   /// A selection rule to apply instead of the problem's (e.g. a tolerance-tie or robust
   /// rule), over the same admissible designs of the same stage.
   std::optional<SelectionRule> selection;
-  std::string figure;        ///< within_margin, all_tie, figure_range
+  FigureRef figure;          ///< within_margin, all_tie, figure_range (resolved when parsed)
   bool maximise = true;      ///< within_margin, all_tie: which end is "best"
   bool sense_given = false;  ///< "sense" given; otherwise that of the rule's criterion on `figure` (else max)
   TieRule tie;               ///< within_margin, all_tie: the margin

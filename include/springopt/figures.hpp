@@ -1,7 +1,8 @@
 // The figure table: every scalar figure of an evaluation that a problem can use as an
 // objective, a constraint or a selection criterion, with its unit, its definition and its
-// error estimate where it has one (docs/FIGURES.md). Adding a figure is one row of the
-// table in src/figures.cpp.
+// error estimate where it has one, how screening treats it and where a results file keeps it
+// (docs/FIGURES.md). Adding a figure is one row of the table in src/figures.cpp (or, for a
+// geometry or stock-list figure, of vendor_figures() in src/vendor.cpp).
 #pragma once
 
 #include <array>
@@ -9,21 +10,48 @@
 #include <vector>
 
 #include "springopt/evaluate.hpp"
+#include "springopt/manufacturing.hpp"
+#include "springopt/selection.hpp"
 
 namespace springopt {
 
+/// Where a figure's value lives in a results file's design row (docs/RESULTS-FORMAT.md).
+enum class Storage {
+  derived,  ///< computed from the fields every row records (workspace, design, spring, checks, tolerance, vendor)
+  stored,   ///< kept beside the workspace (Evaluation::mass, ::stats): a compact row records it always,
+            ///< and reading a row back restores it from "figures" (FigureDef::restore)
+};
+
+/// The figure registry's row: everything the library knows of one figure. A figure has no
+/// sense of its own (each objective and criterion says max or min); a maker's check's
+/// relation is in its CheckDef (manufacturing.hpp).
 struct FigureDef {
   const char* name;
   const char* unit;        ///< SI unit; "1" for ratios and counts
   const char* definition;  ///< one line (docs/FIGURES.md gives the full text)
+  Dependence screening;    ///< how a coarse evaluation's value stands to the full one's (screen.hpp)
+  Storage storage;         ///< derived, or stored (then `restore` is set)
   double (*value)(const Evaluation&);  ///< NaN where undefined (e.g. an empty workspace)
   /// Absolute error estimate of value (≥ 0), or nullptr when the figure has none: it
   /// then cannot be used in an error-estimate tie or an ε-dominance test.
   double (*error)(const Evaluation&);
   /// The figure's manufacturing-tolerance interval {lo, hi} (docs/TOLERANCES.md), or nullptr
-  /// for a figure without one (figure_interval then gives {value, value}).
+  /// for a figure without one (interval_of then gives {value, value}).
   std::array<double, 2> (*interval)(const Evaluation&) = nullptr;
+  /// A stored figure: puts `value` (and `error`, NaN when the row has none) read back from
+  /// a row's "figures" and "figure_errors" into the evaluation. nullptr for a derived one.
+  void (*restore)(Evaluation&, double value, double error) = nullptr;
+
+  /// The error estimate; 0 for a figure without one (exact comparison), which is how
+  /// error-estimate ties treated such figures before the table.
+  double error_or_zero(const Evaluation& e) const { return error ? error(e) : 0.0; }
+  /// The tolerance interval, {value, value} for a figure without one.
+  std::array<double, 2> interval_of(const Evaluation& e) const;
 };
+
+/// A figure of the table, resolved from its name once (where a problem is parsed, or where
+/// code builds a spec); declared in selection.hpp, defined in src/figures.cpp.
+/// FigureRef(name) throws std::invalid_argument for a name not in the table.
 
 /// All figures, in a fixed order.
 const std::vector<FigureDef>& figure_table();

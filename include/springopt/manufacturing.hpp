@@ -35,7 +35,47 @@ struct CheckResult {
   bool advisory = false; ///< a fail is a warning (buckling of the shaft-guided spring)
 };
 
-/// Names of all checks, in the order spring_checks() returns them.
+/// How a value of a coarse evaluation (WorkspaceOptions::coarse) stands to the full
+/// evaluation's, when the coarse pass's samples are a subset of the full one's
+/// (WorkspaceResult::nominal_roots): what screening (screen.hpp) needs to know of a figure
+/// or of a check's value.
+enum class Dependence {
+  exact,       ///< the same number: from the spring, the design or the stock row
+  sample_min,  ///< a minimum over the feasible samples: coarse ≥ full
+  sample_max,  ///< a maximum over the feasible samples: coarse ≤ full
+  unordered,   ///< no order known (A_w, A_xy, the tolerance intervals, the stats, …)
+};
+
+/// The maker's checks, in the order spring_checks() returns them: the index of each one's
+/// row in check_table().
+enum class Check {
+  spring_index_min, spring_index_max, wire_diameter_min, wire_diameter_max, mean_diameter_min,
+  mean_diameter_max, free_length_max, active_coils_min, solid_length, pitch, working_length_axial,
+  working_length_inner, buckling, natural_frequency, shear_stress_en, shear_stress_model, solid_stress,
+};
+
+/// The check registry: one row per maker's check (src/manufacturing_data.cpp) with all that
+/// the library knows of it apart from how its value is computed (spring_checks).
+struct CheckDef {
+  Check id;
+  const char* name;        ///< as written in results files and problem files
+  const char* unit;        ///< SI unit of value and limit ("1" for ratios and counts)
+  const char* relation;    ///< how value must compare with limit to pass: "<=", ">=", "<" or ">"
+  Dependence screening;    ///< how the coarse pass's value stands to the full one's (screen.hpp)
+  const char* rule;        ///< the reason text of an exclusion: the rule in words, with its clause
+  const char* clause;      ///< the clause it applies (EN 15800 / EN 13906-1), or why it has none
+  bool advisory;           ///< a fail is a warning (buckling of the shaft-guided spring)
+  bool default_constraint; ///< a constraint of every search unless switched off (default_constraint_checks)
+};
+
+/// Every check, in the order of Check (row i has id Check(i)).
+const std::vector<CheckDef>& check_table();
+/// The row of one check.
+const CheckDef& check_def(Check c);
+/// The row named `name`, or nullptr.
+const CheckDef* find_check_def(const std::string& name);
+
+/// Names of all checks, in the order spring_checks() returns them (check_table()'s).
 const std::vector<std::string>& check_names();
 
 
@@ -64,10 +104,11 @@ struct MakerOptions {
   bool default_constraints = true;
 };
 
-/// The maker's checks that decide whether a spring can work at all, constraints by default:
-/// solid_length (not solid at its free length), working_length_inner (does not go solid in
-/// the workspace: the inner side of the bent spring stays at or above L_n = L_c + S_a) and
-/// solid_stress (the stress at the solid length is allowed). docs/MANUFACTURABILITY.md §8.
+/// The maker's checks that decide whether a spring can work at all, constraints by default
+/// (CheckDef::default_constraint): solid_length (not solid at its free length),
+/// working_length_inner (does not go solid in the workspace: the inner side of the bent
+/// spring stays at or above L_n = L_c + S_a) and solid_stress (the stress at the solid
+/// length is allowed). docs/MANUFACTURABILITY.md §8.
 const std::vector<std::string>& default_constraint_checks();
 
 

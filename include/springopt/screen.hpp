@@ -15,18 +15,11 @@
 
 namespace springopt {
 
-/// How a figure, or the value of a maker's check, of a coarse evaluation stands to the full
-/// evaluation's, when the coarse pass's samples are a subset of the full one's
-/// (WorkspaceResult::nominal_roots).
-enum class Dependence {
-  exact,       ///< the same number: from the spring, the design or the stock row
-  sample_min,  ///< a minimum over the feasible samples: coarse ≥ full
-  sample_max,  ///< a maximum over the feasible samples: coarse ≤ full
-  unordered,   ///< no order known (A_w, A_xy, the tolerance intervals, the stats, …)
-};
-/// Of a figure of figures.hpp; unordered for a name it does not know.
+// Dependence (how a coarse value stands to the full one): manufacturing.hpp, a column of
+// the figure and check registries (FigureDef::screening, CheckDef::screening).
+/// FigureDef::screening of a figure of figures.hpp; unordered for a name it does not know.
 Dependence figure_dependence(const std::string& figure);
-/// Of the value of a maker's check (manufacturing.hpp); unordered for a name it does not know.
+/// CheckDef::screening of a maker's check (manufacturing.hpp); unordered for a name it does not know.
 Dependence check_dependence(const std::string& check);
 
 /// True when `coarse`, an evaluation with WorkspaceOptions::coarse under the problem's model,

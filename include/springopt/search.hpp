@@ -83,7 +83,7 @@ struct Nsga2Spec {
 };
 
 struct Objective {
-  std::string figure;
+  FigureRef figure;  ///< resolved once from its name (selection.hpp)
   bool maximise = true;
   std::optional<double> reference;  ///< hypervolume reference value (docs/SELECTION.md), if declared
 };
@@ -92,7 +92,7 @@ struct Objective {
 /// With `check` set instead, the named maker's check must pass ("all": every check that
 /// is not advisory); a not_evaluable check fails (it cannot be certified).
 struct FigureConstraint {
-  std::string figure;
+  FigureRef figure;  ///< empty for a check constraint
   bool at_least = true;
   double value = 0.0;
   std::string check;

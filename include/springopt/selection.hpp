@@ -27,9 +27,34 @@ struct TieRule {
   double value = 0.0;  ///< tolerance for relative/absolute: finite, >= 0; unused otherwise
 };
 
+struct FigureDef;  // figures.hpp
+
+/// A figure of the figure table (figures.hpp), resolved once from its name: where a problem
+/// is parsed, or where code builds a spec. Objectives, constraints and criteria hold one, so
+/// that no figure is looked up by its name after parsing. Empty when default-constructed (a
+/// constraint on a maker's check has no figure).
+class FigureRef {
+ public:
+  FigureRef() = default;
+  /// Throws std::invalid_argument for a name not in the figure table (src/figures.cpp).
+  FigureRef(const std::string& name);  // NOLINT: implicit, so that {"A_w", true} builds an objective
+  FigureRef(const char* name) : FigureRef(std::string(name)) {}  // NOLINT
+  const std::string& name() const { return name_; }
+  bool empty() const { return def_ == nullptr; }
+  /// The row; throws std::logic_error when empty.
+  const FigureDef& def() const;
+  const FigureDef* operator->() const { return &def(); }
+  bool operator==(const FigureRef& o) const { return def_ == o.def_; }
+  bool operator!=(const FigureRef& o) const { return def_ != o.def_; }
+
+ private:
+  std::string name_;
+  const FigureDef* def_ = nullptr;
+};
+
 /// One figure of the lexicographic order.
 struct Criterion {
-  std::string figure;     ///< figure name (e.g. "A_w"); the caller checks that it exists
+  FigureRef figure;       ///< resolved from its name (e.g. "A_w") when the rule is built
   bool maximise = true;   ///< "sense": "max" (true) or "min" (false)
   TieRule tie;
 };

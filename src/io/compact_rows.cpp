@@ -16,10 +16,6 @@ namespace {
 
 using json = nlohmann::json;
 
-// The figures an evaluation keeps beside the workspace (Evaluation::mass and ::stats): a
-// compact row records them always, so that every figure of the table can be recomputed.
-const char* const kStoredFigures[] = {"mass", "fJ_mean", "fJ_p10", "theta_range", "y_range"};
-
 void mark(const json& v, std::vector<bool>* full) {
   if (v.is_array()) {
     for (const json& x : v) mark(x, full);
@@ -61,11 +57,15 @@ json compact_row(const SearchSpec& s, const Evaluation& e) {
   for (const char* k : {"checks", "vendor_checks"})
     if (r.contains(k))
       for (auto& c : r[k]) c.erase("basis");  // the texts: the same rule for every design
-  std::set<std::string> keep(std::begin(kStoredFigures), std::end(kStoredFigures));
-  for (const Objective& o : s.objectives) keep.insert(o.figure);
+  // The stored figures (FigureDef::storage) always, so that every figure of the table can be
+  // recomputed from the row; the derived ones the study uses, for a reader's convenience.
+  std::set<std::string> keep;
+  for (const FigureDef& f : figure_table())
+    if (f.storage == Storage::stored) keep.insert(f.name);
+  for (const Objective& o : s.objectives) keep.insert(o.figure.name());
   for (const FigureConstraint& c : s.constraints)
-    if (!c.figure.empty()) keep.insert(c.figure);
-  for (const Criterion& c : s.selection.criteria) keep.insert(c.figure);
+    if (!c.figure.empty()) keep.insert(c.figure.name());
+  for (const Criterion& c : s.selection.criteria) keep.insert(c.figure.name());
   for (const char* k : {"figures", "figure_errors"}) {
     json kept = json::object();
     for (auto it = r[k].begin(); it != r[k].end(); ++it)
@@ -110,10 +110,11 @@ void check_compact_rows(const json& results, const std::string& file) {
       if (!designs[i].contains(k)) continue;  // validate_results requires both of a compact row
       const json& f = designs[i].at(k);
       for (auto it = f.begin(); it != f.end(); ++it) {
-        if (!find_figure(it.key())) continue;  // a figure of a newer springopt: not checked here
+        const FigureDef* def = find_figure(it.key());  // the file's key: looked up once
+        if (!def) continue;  // a figure of a newer springopt: not checked here
         const bool error = std::string(k) == "figure_errors";
-        if (error && !figure_has_error(it.key())) continue;
-        const double x = error ? figure_error(e, it.key()) : figure(e, it.key());
+        if (error && !def->error) continue;
+        const double x = error ? def->error(e) : def->value(e);
         if (!same_number(it.value(), x))
           throw InputError(input_error_message(
               file, "/designs/" + std::to_string(i) + "/" + k + "/" + it.key(), it.value(),

@@ -131,18 +131,12 @@ Evaluation evaluation_from_json(const nlohmann::json& j) {
   if (j.contains("checks")) e.checks = checks_from_json(j.at("checks"));
   if (j.contains("vendor_checks")) e.vendor_checks = checks_from_json(j.at("vendor_checks"));
   if (j.contains("tolerance")) e.tolerance = tolerance_from_json(j.at("tolerance"));
-  if (j.contains("figures")) {  // the figures kept beside the workspace (docs/FIGURES.md)
+  if (j.contains("figures")) {  // the stored figures (FigureDef::storage; docs/FIGURES.md)
     const auto& f = j.at("figures");
     const auto& fe = j.contains("figure_errors") ? j.at("figure_errors") : nlohmann::json::object();
     auto get = [&](const nlohmann::json& o, const char* k) { return o.contains(k) ? num(o.at(k)) : std::numeric_limits<double>::quiet_NaN(); };
-    e.mass = get(f, "mass");
-    e.stats.fJ_mean = get(f, "fJ_mean");
-    e.stats.fJ_mean_error = get(fe, "fJ_mean");
-    e.stats.fJ_p10 = get(f, "fJ_p10");
-    e.stats.theta_range = get(f, "theta_range");
-    e.stats.theta_range_error = get(fe, "theta_range");
-    e.stats.y_range = get(f, "y_range");
-    e.stats.y_range_error = get(fe, "y_range");
+    for (const FigureDef& def : figure_table())
+      if (def.restore) def.restore(e, get(f, def.name), get(fe, def.name));
   }
   if (j.contains("timing_s")) e.timing_s = j.at("timing_s");  // results/1 files only (now in the run record)
   return e;

@@ -40,14 +40,6 @@ std::string kind_list() {
 
 bool is_membership(Kind k) { return k == Kind::selected || k == Kind::runner_up || k == Kind::in_optimal_set; }
 
-void require_figure(const std::string& name, const std::string& where) {
-  const auto& all = figure_names();
-  if (std::find(all.begin(), all.end(), name) != all.end()) return;
-  std::string list;
-  for (const auto& f : all) list += (list.empty() ? "" : ", ") + f;
-  throw InputError(where + ": value \"" + name + "\": unknown figure (figures: " + list + ")");
-}
-
 std::vector<std::string> check_list(const nlohmann::json& v, const std::string& where) {
   std::vector<std::string> out;
   if (v.is_string()) {
@@ -60,11 +52,10 @@ std::vector<std::string> check_list(const nlohmann::json& v, const std::string& 
   } else {
     throw InputError(input_error_message(where, "", v, "must be \"all\" or a non-empty array of check names"));
   }
-  const auto& names = check_names();
   for (const std::string& c : out)
-    if (c != "all" && std::find(names.begin(), names.end(), c) == names.end()) {
+    if (c != "all" && !find_check_def(c)) {
       std::string list = "all";
-      for (const auto& n : names) list += ", " + n;
+      for (const auto& n : check_names()) list += ", " + n;
       throw InputError(input_error_message(where, "", nlohmann::json(c), "unknown check (checks: " + list + ")"));
     }
   return out;
@@ -131,14 +122,11 @@ std::vector<Expectation> parse_expectations(const nlohmann::json& array, const P
     }
     if (o.has("selection")) {
       if (e.kind == Kind::passes_checks || e.kind == Kind::figure_range) o.fail("selection", "has no use for this kind");
-      e.selection = parse_selection(o.at("selection"), where, o.path_of("selection"));
-      for (std::size_t c = 0; c < e.selection->criteria.size(); ++c)
-        require_figure(e.selection->criteria[c].figure, where + ": " + o.path_of("selection") + "/criteria/" + std::to_string(c) + "/figure");
+      e.selection = parse_selection(o.at("selection"), where, o.path_of("selection"));  // resolves each criterion's figure
     }
     const bool needs_figure = e.kind == Kind::within_margin || e.kind == Kind::all_tie || e.kind == Kind::figure_range;
     if (needs_figure) {
-      e.figure = o.string("figure");
-      require_figure(e.figure, where + ": " + o.path_of("figure"));
+      e.figure = resolve_figure(o.string("figure"), where, o.path_of("figure"));
     } else if (o.has("figure")) {
       o.fail("figure", "has no use for this kind");
     }

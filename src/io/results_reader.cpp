@@ -40,14 +40,21 @@ SearchSpec recorded_study(const json& j, const std::string& file) {
   s.kind = enum_of(io::kSpaceKinds, search.at("space"), "/search/space");
   s.method = enum_of(io::kMethods, search.at("method"), "/search/method");
   s.space_source = search.value("source", std::string());
-  for (const json& o : j.value("objectives", json::array()))
-    s.objectives.push_back({o.at("figure").get<std::string>(), o.value("sense", std::string("max")) == "max", std::nullopt});
-  for (const json& c : j.value("constraints", json::array())) {
+  const json none = json::array();
+  const json& objectives = j.contains("objectives") ? j.at("objectives") : none;
+  for (std::size_t i = 0; i < objectives.size(); ++i) {
+    const json& o = objectives[i];
+    s.objectives.push_back({resolve_figure(o.at("figure").get<std::string>(), file, "/objectives/" + std::to_string(i) + "/figure"),
+                            o.value("sense", std::string("max")) == "max", std::nullopt});
+  }
+  const json& constraints = j.contains("constraints") ? j.at("constraints") : none;
+  for (std::size_t i = 0; i < constraints.size(); ++i) {
+    const json& c = constraints[i];
     FigureConstraint f;
     if (c.contains("check")) {
       f.check = c.at("check").get<std::string>();
     } else {
-      f.figure = c.at("figure").get<std::string>();
+      f.figure = resolve_figure(c.at("figure").get<std::string>(), file, "/constraints/" + std::to_string(i) + "/figure");
       f.at_least = c.value("op", std::string(">=")) == ">=";
       f.value = c.at("value").get<double>();
     }

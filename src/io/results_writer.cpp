@@ -43,7 +43,7 @@ json brief(const Evaluation& e, std::size_t id) {
 }
 
 json constraint_json(const FigureConstraint& c) {
-  json cj = c.check.empty() ? json{{"figure", c.figure}, {"op", c.at_least ? ">=" : "<="}, {"value", c.value}}
+  json cj = c.check.empty() ? json{{"figure", c.figure.name()}, {"op", c.at_least ? ">=" : "<="}, {"value", c.value}}
                             : json{{"check", c.check}};
   cj["source"] = c.source;
   cj["default"] = c.is_default;
@@ -124,7 +124,7 @@ json results_head(const Results& r, std::vector<bool>* row_full) {
                  {"detail", r.full_detail ? "full" : "compact"},
                  {"designs_evaluated", out.evaluations.size()}};
   json objectives = json::array(), constraints = json::array();
-  for (const Objective& ob : s.objectives) objectives.push_back({{"figure", ob.figure}, {"sense", ob.maximise ? "max" : "min"}});
+  for (const Objective& ob : s.objectives) objectives.push_back({{"figure", ob.figure.name()}, {"sense", ob.maximise ? "max" : "min"}});
   for (const FigureConstraint& c : s.constraints) constraints.push_back(constraint_json(c));
   j["objectives"] = objectives;
   j["constraints"] = constraints;

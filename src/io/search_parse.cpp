@@ -22,13 +22,8 @@ std::string base_dir_of(const Problem& p) {
   return p.file.empty() || p.file == "<memory>" ? "." : folder_of(p.file);
 }
 
-void check_figure(const JsonObject& o, const char* key, const std::string& name) {
-  const auto& all = figure_names();
-  if (std::find(all.begin(), all.end(), name) != all.end()) return;
-  std::string list;
-  for (const auto& f : all) list += (list.empty() ? "" : ", ") + f;
-  o.fail(key, "unknown figure (figures: " + list + ")");
-}
+// The figure named at o[key], resolved once (io/selection.hpp).
+FigureRef figure_at(const JsonObject& o, const char* key) { return resolve_figure(o.string(key), o.where(), o.path_of(key)); }
 
 Series parse_series_ref(const JsonObject& o, const char* key, const std::string& base,
                         std::string* source) {
@@ -174,8 +169,7 @@ SearchSpec parse_study(const nlohmann::json& doc, const Problem& p) {
       const JsonObject o(arr[i], where, "/objectives/" + std::to_string(i));
       o.allow_only({"figure", "sense", "reference"});
       Objective ob;
-      ob.figure = o.string("figure");
-      check_figure(o, "figure", ob.figure);
+      ob.figure = figure_at(o, "figure");
       ob.maximise = o.choice("sense", {"max", "min"}, "max") == "max";
       if (o.has("reference")) ob.reference = o.number("reference");
       s.objectives.push_back(ob);
@@ -193,18 +187,16 @@ SearchSpec parse_study(const nlohmann::json& doc, const Problem& p) {
       if (o.has("check")) {
         o.allow_only({"check"});
         c.check = o.string("check");
-        const auto& names = check_names();
-        if (c.check != "all" && std::find(names.begin(), names.end(), c.check) == names.end()) {
+        if (c.check != "all" && !find_check_def(c.check)) {
           std::string list = "all";
-          for (const auto& n : names) list += ", " + n;
+          for (const auto& n : check_names()) list += ", " + n;
           o.fail("check", "unknown check (checks: " + list + ")");
         }
         s.constraints.push_back(c);
         continue;
       }
       o.allow_only({"figure", "op", "value", "check"});
-      c.figure = o.string("figure");
-      check_figure(o, "figure", c.figure);
+      c.figure = figure_at(o, "figure");
       const std::string op = o.choice("op", {">=", "<="}, "");
       if (op.empty()) o.fail("op", "required: \">=\" or \"<=\"");
       c.at_least = op == ">=";
@@ -220,13 +212,12 @@ SearchSpec parse_study(const nlohmann::json& doc, const Problem& p) {
     s.selection = parse_selection(root.at("selection"), where, "/selection");
     for (std::size_t i = 0; i < s.selection.criteria.size(); ++i) {
       const JsonObject c(root.at("selection").at("criteria")[i], where, "/selection/criteria/" + std::to_string(i));
-      check_figure(c, "figure", s.selection.criteria[i].figure);
       if (s.selection.criteria[i].tie.kind == TieRule::Kind::tolerance && !p.tolerances)
         c.object("tie").fail("kind", "a \"tolerance\" tie needs the problem's /tolerances block (docs/TOLERANCES.md)");
       if (s.selection.criteria[i].tie.kind == TieRule::Kind::error_estimate &&
-          !figure_has_error(s.selection.criteria[i].figure))
+          !s.selection.criteria[i].figure->error)
         JsonObject(c.at("tie"), where, c.path_of("tie")).fail("kind", "\"error_estimate\" needs a figure with an error estimate; " +
-                   s.selection.criteria[i].figure + " has none (docs/FIGURES.md)");
+                   s.selection.criteria[i].figure.name() + " has none (docs/FIGURES.md)");
     }
     check_front_rule(s, JsonObject(root.at("selection"), where, "/selection"));
   } else {  // the paper's rule: larger workspace first, larger min f_J second

@@ -1,6 +1,7 @@
 // The selection rule's JSON form: parse_selection, parse_tie_rule and to_json(SelectionRule).
 #include "springopt/io/selection.hpp"
 
+#include "springopt/figures.hpp"
 #include "springopt/io/enums.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
@@ -54,17 +55,27 @@ SelectionRule parse_selection(const json& j, const std::string& where, const std
     throw InputError(input_error_message(where, o.path_of("criteria"), list, "must be an array of criteria"));
   if (list.empty())
     throw InputError(input_error_message(where, o.path_of("criteria"), list, "must hold at least one criterion"));
+  std::vector<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const JsonObject c(list[i], where, o.path_of("criteria") + "/" + std::to_string(i));
     c.allow_only({"figure", "sense", "tie"});
     Criterion cr;
-    cr.figure = c.string("figure");
-    if (cr.figure.empty()) c.fail("figure", "must be a non-empty figure name");
+    names.push_back(c.string("figure"));
+    if (names.back().empty()) c.fail("figure", "must be a non-empty figure name");
     cr.maximise = read_sense(c);
     if (c.has("tie")) cr.tie = parse_tie(c.object("tie"));
     rule.criteria.push_back(cr);
   }
+  for (std::size_t i = 0; i < names.size(); ++i)  // after the keys of every criterion, as before the table
+    rule.criteria[i].figure = resolve_figure(names[i], where, o.path_of("criteria") + "/" + std::to_string(i) + "/figure");
   return rule;
+}
+
+FigureRef resolve_figure(const std::string& name, const std::string& where, const std::string& path) {
+  if (find_figure(name)) return FigureRef(name);
+  std::string list;
+  for (const auto& f : figure_names()) list += (list.empty() ? "" : ", ") + f;
+  throw InputError(input_error_message(where, path, json(name), "unknown figure (figures: " + list + ")"));
 }
 
 json to_json(const SelectionRule& rule) {
@@ -74,7 +85,7 @@ json to_json(const SelectionRule& rule) {
   for (const Criterion& c : rule.criteria) {
     json tie = {{"kind", io::name_of(io::kTieKinds, c.tie.kind)}};
     if (has_tolerance(c.tie.kind)) tie["value"] = c.tie.value;
-    criteria.push_back({{"figure", c.figure}, {"sense", c.maximise ? "max" : "min"}, {"tie", tie}});
+    criteria.push_back({{"figure", c.figure.name()}, {"sense", c.maximise ? "max" : "min"}, {"tie", tie}});
   }
   return {{"rule", "lexicographic"}, {"criteria", criteria}};
 }

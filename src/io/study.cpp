@@ -51,8 +51,8 @@ void check_front_rule(const SearchSpec& s, const JsonObject& sel) {
   if (s.method == Method::staged) sel.fail("rule", "a front rule needs one final set; staged searches select lexicographically");
   if (s.selection.epsilon_front)
     for (const Objective& o : s.objectives)
-      if (!figure_has_error(o.figure))
-        sel.fail("front", "\"epsilon\" needs an error estimate for every objective; " + o.figure +
+      if (!(o.figure->error != nullptr))
+        sel.fail("front", "\"epsilon\" needs an error estimate for every objective; " + o.figure.name() +
                               " has none (docs/FIGURES.md)");
 }
 
@@ -62,7 +62,7 @@ nlohmann::json front_json(const SearchSpec& s, const SearchOutcome& out) {
   auto num_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };
   json j;
   j["objectives"] = json::array();
-  for (const Objective& o : s.objectives) j["objectives"].push_back({{"figure", o.figure}, {"sense", o.maximise ? "max" : "min"}});
+  for (const Objective& o : s.objectives) j["objectives"].push_back({{"figure", o.figure.name()}, {"sense", o.maximise ? "max" : "min"}});
   j["of"] = f.of;
   j["members"] = f.members;
   json dominated = json::array();

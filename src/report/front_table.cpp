@@ -27,7 +27,7 @@ std::string front_table(const Results& r, const FrontSummary& front, const std::
   if (!obj.empty()) {
     const Objective& o = obj.front();
     std::stable_sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
-      const double x = figure(evs[a], o.figure), y = figure(evs[b], o.figure);
+      const double x = o.figure->value(evs[a]), y = o.figure->value(evs[b]);
       return std::isnan(y) ? !std::isnan(x) : (o.maximise ? x > y : x < y);
     });
   }
@@ -36,7 +36,7 @@ std::string front_table(const Results& r, const FrontSummary& front, const std::
   std::vector<std::string> head = {"#", "mark", "n", "material"};
   if (parts) head.insert(head.end(), {"part", "price"});
   head.insert(head.end(), {"OD mm", "ID mm", "d mm", "n_t", "L0 mm", "L_c mm", "rate N/mm", "mass g", "τ_k/τ_zul"});
-  for (const Objective& o : obj) head.push_back(o.figure + (o.maximise ? " (max)" : " (min)"));
+  for (const Objective& o : obj) head.push_back(o.figure.name() + (o.maximise ? " (max)" : " (min)"));
   std::vector<std::vector<std::string>> body;
   for (std::size_t k = 0; k < members.size() && k < limit; ++k) {
     const std::size_t i = members[k];
@@ -57,7 +57,7 @@ std::string front_table(const Results& r, const FrontSummary& front, const std::
     const Datasheet& ds = i < sheets.size() && sheets[i] ? *sheets[i] : none;
     for (double v : {ds.OD_mm, ds.ID_mm, ds.d_mm, ds.n_total, ds.L0_mm, ds.Lc_mm, ds.rate_N_per_mm, ds.mass_g, ds.stress_utilisation})
       row.push_back(cell(v));
-    for (const Objective& o : obj) row.push_back(cell(figure(e, o.figure), 6));
+    for (const Objective& o : obj) row.push_back(cell(o.figure->value(e), 6));
     body.push_back(row);
   }
   std::ostringstream h;

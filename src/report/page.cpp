@@ -38,9 +38,9 @@ std::string margin_table(const Results& r, std::size_t other, const std::vector<
   if (!mk.selected || *mk.selected >= rows.size() || other >= rows.size()) return "";
   const std::vector<FigureMargin> m = margins(r.study, *rows[*mk.selected].e, *rows[other].e);
   std::vector<std::pair<std::string, bool>> by;  // figure, maximise
-  for (const Criterion& c : r.study.selection.criteria) by.push_back({c.figure, c.maximise});
+  for (const Criterion& c : r.study.selection.criteria) by.push_back({c.figure.name(), c.maximise});
   if (by.empty())
-    for (const Objective& o : r.study.objectives) by.push_back({o.figure, o.maximise});
+    for (const Objective& o : r.study.objectives) by.push_back({o.figure.name(), o.maximise});
   std::vector<std::vector<std::string>> body;
   for (const auto& [fig, max] : by) {
     // The last margin of the figure (the results file keeps one per figure name: the last).
@@ -69,7 +69,7 @@ std::string tie_text(const TieRule& tie) {
 std::string constraint_text(const FigureConstraint& c) {
   if (!c.check.empty())  // a maker's check that must pass (docs/MANUFACTURABILITY.md)
     return "check " + c.check + " passes (" + (c.is_default ? "a default constraint, " : "") + c.source + ")";
-  return c.figure + (c.at_least ? " >= " : " <= ") + fmt(c.value);
+  return c.figure.name() + (c.at_least ? " >= " : " <= ") + fmt(c.value);
 }
 
 // The data sheet of each design that has one in the results file (the rows in full detail),
@@ -208,12 +208,12 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
   std::vector<std::vector<std::string>> crit;
   int ci = 1;
   for (const Criterion& c : study.selection.criteria)
-    crit.push_back({std::to_string(ci++), c.figure, c.maximise ? "larger is better" : "smaller is better", tie_text(c.tie)});
+    crit.push_back({std::to_string(ci++), c.figure.name(), c.maximise ? "larger is better" : "smaller is better", tie_text(c.tie)});
   h << "<p>Rule: " << html(io::name_of(io::kSelectionKinds, study.selection.kind)) << " — the criteria in order; a design stays in the running while it "
        "ties with the leader of each criterion.</p>\n"
     << table({"#", "figure", "sense", "ties"}, crit);
   std::vector<std::vector<std::string>> oc;
-  for (const Objective& ob : study.objectives) oc.push_back({"objective (Pareto front)", ob.figure + (ob.maximise ? " max" : " min")});
+  for (const Objective& ob : study.objectives) oc.push_back({"objective (Pareto front)", ob.figure.name() + (ob.maximise ? " max" : " min")});
   for (const FigureConstraint& c : study.constraints) oc.push_back({"constraint", constraint_text(c)});
   if (oc.empty() || study.constraints.empty()) oc.push_back({"constraints", "none"});
   h << table({"", ""}, oc);

@@ -19,8 +19,8 @@ std::vector<Fig> pareto_pair_figures(const Results& results, const FrontSummary&
   // The default axes are A_w and min_fJ. The plotting code below keeps its field names:
   // A_w is the abscissa, min_fJ the ordinate.
   const std::vector<Objective>& objs = results.study.objectives;
-  const std::string fx = objs.size() > ia ? objs[ia].figure : "A_w";
-  const std::string fy = objs.size() > ib ? objs[ib].figure : "min_fJ";
+  const std::string fx = objs.size() > ia ? objs[ia].figure.name() : "A_w";
+  const std::string fy = objs.size() > ib ? objs[ib].figure.name() : "min_fJ";
   const bool first = ia == 0 && ib == 1, projection = objs.size() > 2;
   const std::string stem = first ? "pareto" : "pareto-" + fx + "-" + fy, datname = stem + ".dat";
   std::vector<Row> rows = all_rows;
@@ -103,7 +103,7 @@ std::vector<Fig> pareto_pair_figures(const Results& results, const FrontSummary&
   const std::string data = d.str();
 
   std::string objectives;
-  for (const Objective& o : objs) objectives += (objectives.empty() ? "" : ", ") + o.figure + (o.maximise ? " (max)" : " (min)");
+  for (const Objective& o : objs) objectives += (objectives.empty() ? "" : ", ") + o.figure.name() + (o.maximise ? " (max)" : " (min)");
 
   auto build = [&](bool zoom) {
     Fig f;

@@ -90,8 +90,8 @@ struct ContinuousModel {
     // sign · figure, interpolated in n ("larger is better" for sign = +1, "smaller" for
     // −1); an undefined figure (NaN) is the worst value for either sign, and finite, so
     // that the optimisers' arithmetic stays finite.
-    auto lerp = [&](const std::string& f, double sign) {
-      const double fa = figure(a, f), fb = figure(b, f);
+    auto lerp = [&](const FigureRef& f, double sign) {
+      const double fa = f->value(a), fb = f->value(b);
       return (1.0 - t) * (std::isnan(fa) ? -kWorst : sign * fa) + t * (std::isnan(fb) ? -kWorst : sign * fb);
     };
     const double v = lerp(obj.figure, obj.maximise ? 1.0 : -1.0);

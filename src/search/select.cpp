@@ -59,9 +59,9 @@ SelectionResult select_evaluations(const SelectionRule& rule, const std::vector<
     std::vector<double> v, e;
     std::vector<std::array<double, 2>> iv;
     for (std::size_t i : candidates) {
-      v.push_back(figure(evs[i], c.figure));
-      e.push_back(figure_error(evs[i], c.figure));
-      if (c.tie.kind == TieRule::Kind::tolerance) iv.push_back(figure_interval(evs[i], c.figure));
+      v.push_back(c.figure->value(evs[i]));
+      e.push_back(c.figure->error_or_zero(evs[i]));
+      if (c.tie.kind == TieRule::Kind::tolerance) iv.push_back(c.figure->interval_of(evs[i]));
     }
     values.push_back(v);
     errors.push_back(e);
@@ -79,13 +79,13 @@ SelectionResult select_evaluations(const SelectionRule& rule, const std::vector<
 }
 
 bool ties_on(const Criterion& c, const Evaluation& a, const Evaluation& b) {
-  const double x = figure(a, c.figure), y = figure(b, c.figure);
+  const double x = c.figure->value(a), y = c.figure->value(b);
   if (c.tie.kind == TieRule::Kind::tolerance) {
     if (std::isnan(x) || std::isnan(y)) return std::isnan(x) && std::isnan(y);
-    const auto ia = figure_interval(a, c.figure), ib = figure_interval(b, c.figure);
+    const auto ia = c.figure->interval_of(a), ib = c.figure->interval_of(b);
     return x == y || overlaps(ia[0], ia[1], ib[0], ib[1]);
   }
-  return ties(c.tie, x, y, figure_error(a, c.figure), figure_error(b, c.figure));
+  return ties(c.tie, x, y, c.figure->error_or_zero(a), c.figure->error_or_zero(b));
 }
 
 bool meets_constraints(const SearchSpec& s, const Evaluation& e) { return admissible(s, e); }
@@ -106,7 +106,7 @@ void rank_and_select(const SearchSpec& s, const std::vector<std::size_t>& candid
     if (!out->admissible[i]) continue;
     std::vector<double> v;
     for (const Objective& ob : s.objectives) {
-      const double f = figure(out->evaluations[i], ob.figure);
+      const double f = ob.figure->value(out->evaluations[i]);
       v.push_back(std::isnan(f) ? -std::numeric_limits<double>::infinity() : (ob.maximise ? f : -f));
     }
     adm.push_back(i);
