@@ -103,8 +103,13 @@ TEST(WorkspaceStats, AgreesWithAFineMap) {
   const double cell_theta = 1.48 / 296, cell_y = 0.06 / 240;
   EXPECT_NEAR(st.theta_range, m.theta_hi - m.theta_lo, cell_theta + st.theta_range_error);
   EXPECT_NEAR(st.y_range, m.y_hi - m.y_lo, cell_y + st.y_range_error);
-  EXPECT_GE(st.fJ_mean_error, 0.0);
   EXPECT_EQ(st.columns, 33);
+  // The indicator's first term is the change of the mean with every other θ column: at
+  // least the difference from the scan with 16 columns instead of 32 (the same nodes), and
+  // positive (a fault that zeroes the estimate, or drops that term, breaks this).
+  const WorkspaceStats half = workspace_stats(paper_joint(), s, paper_limits(), kSpringOpts, 24, 16);
+  EXPECT_GT(st.fJ_mean_error, 0.0);
+  EXPECT_GE(st.fJ_mean_error, std::abs(st.fJ_mean - half.fJ_mean) * (1.0 - 1e-12));
 }
 
 TEST(WorkspaceStats, EmptyWorkspaceIsUndefinedAndBadGridsAreRefused) {

@@ -336,9 +336,19 @@ TEST(StagedSearch, ThePapersStudyWithTheCoarseModel) {
   EXPECT_EQ(out.evaluations.size(), 83u);
   const auto ref = report_reference(p, s, &out);
   ASSERT_TRUE(ref.has_value());
-  // Regression snapshot (problems/zhang2020.json with kCoarse, taken when this test was
-  // written): the coarse model's error estimates tie two designs with the selected one.
-  EXPECT_EQ(ref->ties_selected.size(), 2u);
+  // One verdict per criterion, each the documented rule (docs/SELECTION.md) worked from the
+  // two designs' workspace fields, not through the figure table: A_w ties within the sum of
+  // the error estimates, min_fJ (tie "none") only when equal. Regression snapshot
+  // (problems/zhang2020.json with kCoarse): the reference ties with the selected design on
+  // A_w, so a fault that drops A_w's estimate where ties are decided breaks this.
+  ASSERT_EQ(s.selection.criteria.size(), 2u);
+  ASSERT_EQ(ref->ties_selected.size(), 2u);
+  ASSERT_TRUE(out.selected.has_value());
+  const WorkspaceResult& wr = out.evaluations[ref->id].workspace;
+  const WorkspaceResult& ws = out.evaluations[*out.selected].workspace;
+  EXPECT_EQ(ref->ties_selected[0], std::abs(wr.A_w - ws.A_w) <= wr.A_w_error + ws.A_w_error);
+  EXPECT_EQ(ref->ties_selected[1], wr.min_fJ == ws.min_fJ);
+  EXPECT_TRUE(ref->ties_selected[0]);
   EXPECT_EQ(to_json(out.evaluations[ref->id].design), to_json(*s.reference));
 }
 

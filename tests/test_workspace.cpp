@@ -181,7 +181,10 @@ TEST(Workspace, SoftSpringLeavesTheWorkspaceNearlyEmpty) {
   const Limits lim = paper_limits();
   const Spring s = paper_spring(10, 4, 0.0325, 0.00075);
   const WorkspaceResult soft = analyse_workspace(j, s, lim, {}, {});
-  EXPECT_GE(soft.A_w, 0.0);
+  // "Nearly empty": below 5 % of the paper's choice's area, and an area only where a sample
+  // is feasible (an area from nothing, or none from feasible samples, breaks this).
+  EXPECT_LT(soft.A_w, 0.05 * analyse_workspace(j, paper_choice(), lim, {}, {}).A_w);
+  EXPECT_EQ(soft.A_w > 0.0, soft.feasible_samples > 0);
   const double k = axial_rate(s), ab = j.geometry.a - j.geometry.b;
   auto margin = [&](double y) { return k * (s.H0 - y) * std::sqrt(ab * ab + y * y) / (2 * y) - lim.T_min; };
   // T falls with y (d/dy[(H0 − y) l/y] = l[(H0 − y)/l² − H0/y²] < 0 since l >= y), so the
