@@ -98,6 +98,8 @@ const std::vector<FigureDef>& figure_table() {
        nullptr},
       {"mass", "kg", "rho pi r^2 2 pi R n_t with n_t = n + end coils (wire volume times density)", D::exact, S::stored,
        [](const Evaluation& e) { return e.mass; }, zero, nullptr, [](Evaluation& e, double v, double) { e.mass = v; }},
+      {"natural_frequency", "Hz", "f_e = d/(2 pi n D^2) sqrt(G/(2 rho)), both ends fixed (EN 13906-1 9.12): the check's value",
+       D::exact, S::derived, [](const Evaluation& e) { return check_value(e, Check::natural_frequency); }, zero},
       {"n", "1", "active coils", D::exact, S::derived, [](const Evaluation& e) { return static_cast<double>(e.design.n); }, zero},
       {"R", "m", "mean coil radius", D::exact, S::derived, [](const Evaluation& e) { return e.design.R; }, zero},
       {"r", "m", "wire radius", D::exact, S::derived, [](const Evaluation& e) { return e.design.r; }, zero},

@@ -8,6 +8,7 @@
 
 #include "paper_fixture.hpp"
 #include "springopt/io/problem.hpp"
+#include "springopt/evaluate.hpp"
 #include "springopt/figures.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
@@ -85,6 +86,27 @@ TEST(FigureMass, PaperChoiceByHand) {
   // No density for material 6 in either catalogue: undefined, not zero.
   d.material = 6;
   EXPECT_TRUE(std::isnan(spring_mass(p, make_spring(p, d), 6)));
+}
+
+// Hand calculation (docs/FIGURES.md): f_e = d/(2π n D²) √(G/(2ρ)) with CuSn6 (No. 4,
+// G = 40.2 GPa in catalogs/materials.json, ρ = 8800 kg/m³ in catalogs/tensile-strength.json),
+// d = 3 mm, D = 30 mm, n = 10: 0.0530516 · 1511.32 = 80.1781 Hz. An error estimate of 0
+// (exact), and undefined without a density (material 6 has none in either catalogue).
+TEST(FigureNaturalFrequency, PaperChoiceByHand) {
+  const Problem p = load_problem(kSource + "/problems/zhang2020.json");
+  Design d{10, 4, 0.015, 0.0015, std::nullopt, "", std::nullopt};
+  const Evaluation e = evaluate_design(p, d);
+  ASSERT_EQ(e.spring.G, 40.2e9);
+  EXPECT_NEAR(figure(e, "natural_frequency"), 80.17806, 1e-4);
+  EXPECT_EQ(figure_error(e, "natural_frequency"), 0.0);
+  EXPECT_TRUE(figure_has_error("natural_frequency"));
+  // Twice the coils, half the frequency (f ∝ 1/n); twice the wire, twice (f ∝ d at fixed D).
+  d.n = 20;
+  EXPECT_NEAR(figure(evaluate_design(p, d), "natural_frequency"), 80.17806 / 2.0, 1e-4);
+  d.n = 10, d.r = 0.003;
+  EXPECT_NEAR(figure(evaluate_design(p, d), "natural_frequency"), 80.17806 * 2.0, 1e-3);
+  d.r = 0.0015, d.material = 6;
+  EXPECT_TRUE(std::isnan(figure(evaluate_design(p, d), "natural_frequency")));
 }
 
 // The column scan against a 240 × 296 map of the paper's workspace (the map shares no code
