@@ -139,6 +139,7 @@ class Evaluation:
     stress_utilisation_model: float
     solid_margin: float
     mass: float
+    natural_frequency: float
     n: float
     R: float
     r: float
