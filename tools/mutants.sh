@@ -98,11 +98,13 @@ EOF
 skip="Hostile.*"
 quick="Spring.*:FractionalCoils.*:Joint.*:StiffnessIndex.*:Oracle.*:BeamFE.*:Workspace.*:SectionPrediction.*:CheaperPoses.*:WorkspaceStats.*:Select.*:ParseSelection.*:Dominates.*:NonDominatedFront.*:NonDominatedRanks.*:CrowdingDistance.*:SearchRules.*:Manufacturing.*:Figure*"
 
-# One test program from the library objects, `$1` replacing its unmutated twin.
+# One test program from the library objects, `$1` replacing its unmutated twin, the object
+# of source `$2` (a path under the checkout: src/selection.cpp and src/io/selection.cpp share
+# a basename, so the match is on the path).
 link() {
-  local mutated="$1" objs=() o
+  local mutated="$1" source="${2:-}" objs=() o
   while IFS= read -r o; do
-    if [ -n "$mutated" ] && [ "$(basename "$o")" = "$(basename "$mutated")" ]; then objs+=("$mutated"); else objs+=("$o"); fi
+    if [ -n "$mutated" ] && [[ "$o" == */"$source".o ]]; then objs+=("$mutated"); else objs+=("$o"); fi
   done < <(lib_objects)
   nice "$cxx" $flags "${test_objects[@]}" "${objs[@]}" -o "$work/tests" $libs -lpthread >"$work/link.log" 2>&1
 }
@@ -142,7 +144,7 @@ open(path, "w", encoding="utf-8").write(text.replace(old, new))
 EOF
   then
     outcome="n/a"; na=$((na + 1))
-  elif ! nice "$cxx" $defines $includes $flags -c "$target" -o "$object" >"$work/compile.log" 2>&1 || ! link "$object"; then
+  elif ! nice "$cxx" $defines $includes $flags -c "$target" -o "$object" >"$work/compile.log" 2>&1 || ! link "$object" "$file"; then
     outcome="stillborn"; stillborn=$((stillborn + 1))
   elif ! first="$(run "$quick")"; then
     outcome="killed"; killed=$((killed + 1))
