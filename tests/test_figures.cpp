@@ -8,6 +8,7 @@
 
 #include "paper_fixture.hpp"
 #include "springopt/io/problem.hpp"
+#include "springopt/evaluate.hpp"
 #include "springopt/figures.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/search.hpp"
@@ -87,6 +88,27 @@ TEST(FigureMass, PaperChoiceByHand) {
   EXPECT_TRUE(std::isnan(spring_mass(p, make_spring(p, d), 6)));
 }
 
+// Hand calculation (docs/FIGURES.md): f_e = d/(2π n D²) √(G/(2ρ)) with CuSn6 (No. 4,
+// G = 40.2 GPa in catalogs/materials.json, ρ = 8800 kg/m³ in catalogs/tensile-strength.json),
+// d = 3 mm, D = 30 mm, n = 10: 0.0530516 · 1511.32 = 80.1781 Hz. An error estimate of 0
+// (exact), and undefined without a density (material 6 has none in either catalogue).
+TEST(FigureNaturalFrequency, PaperChoiceByHand) {
+  const Problem p = load_problem(kSource + "/problems/zhang2020.json");
+  Design d{10, 4, 0.015, 0.0015, std::nullopt, "", std::nullopt};
+  const Evaluation e = evaluate_design(p, d);
+  ASSERT_EQ(e.spring.G, 40.2e9);
+  EXPECT_NEAR(figure(e, "natural_frequency"), 80.17806, 1e-4);
+  EXPECT_EQ(figure_error(e, "natural_frequency"), 0.0);
+  EXPECT_TRUE(figure_has_error("natural_frequency"));
+  // Twice the coils, half the frequency (f ∝ 1/n); twice the wire, twice (f ∝ d at fixed D).
+  d.n = 20;
+  EXPECT_NEAR(figure(evaluate_design(p, d), "natural_frequency"), 80.17806 / 2.0, 1e-4);
+  d.n = 10, d.r = 0.003;
+  EXPECT_NEAR(figure(evaluate_design(p, d), "natural_frequency"), 80.17806 * 2.0, 1e-3);
+  d.r = 0.0015, d.material = 6;
+  EXPECT_TRUE(std::isnan(figure(evaluate_design(p, d), "natural_frequency")));
+}
+
 // The column scan against a 240 × 296 map of the paper's workspace (the map shares no code
 // with the scan beyond evaluate_pose and classify). The mean must agree within the
 // scan's error indicator plus the change of the map between two resolutions. The percentile
@@ -103,8 +125,13 @@ TEST(WorkspaceStats, AgreesWithAFineMap) {
   const double cell_theta = 1.48 / 296, cell_y = 0.06 / 240;
   EXPECT_NEAR(st.theta_range, m.theta_hi - m.theta_lo, cell_theta + st.theta_range_error);
   EXPECT_NEAR(st.y_range, m.y_hi - m.y_lo, cell_y + st.y_range_error);
-  EXPECT_GE(st.fJ_mean_error, 0.0);
   EXPECT_EQ(st.columns, 33);
+  // The indicator's first term is the change of the mean with every other θ column: at
+  // least the difference from the scan with 16 columns instead of 32 (the same nodes), and
+  // positive (a fault that zeroes the estimate, or drops that term, breaks this).
+  const WorkspaceStats half = workspace_stats(paper_joint(), s, paper_limits(), kSpringOpts, 24, 16);
+  EXPECT_GT(st.fJ_mean_error, 0.0);
+  EXPECT_GE(st.fJ_mean_error, std::abs(st.fJ_mean - half.fJ_mean) * (1.0 - 1e-12));
 }
 
 TEST(WorkspaceStats, EmptyWorkspaceIsUndefinedAndBadGridsAreRefused) {
