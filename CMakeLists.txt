@@ -107,6 +107,7 @@ add_library(springopt_lib
   src/io/search_parse.cpp
   src/io/study.cpp
   src/io/documents.cpp
+  src/io/review_page.cpp
   src/io/problem_edit.cpp
 )
 add_library(springopt::springopt ALIAS springopt_lib)
@@ -127,6 +128,13 @@ target_link_libraries(springopt_lib
   PRIVATE GSL::gsl Threads::Threads NLopt::nlopt Pagmo::pagmo fmt::fmt)
 target_compile_options(springopt_lib PRIVATE -Wall -Wextra -Wpedantic)
 
+# review.html's script and style (src/report/review.js, review.css) compiled into the report's
+# library as string literals, so the page needs no file beside it; editing either reconfigures.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/report/review.js SPRINGOPT_REVIEW_JS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/report/review.css SPRINGOPT_REVIEW_CSS)
+configure_file(src/report/review_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/review_assets.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/report/review.js src/report/review.css)
+
 # The design-review report (include/springopt/report.hpp, docs/REPORT.md): its own library
 # above springopt_lib, one file per job in src/report/ (docs/ARCHITECTURE.md).
 add_library(springopt_report
@@ -140,7 +148,9 @@ add_library(springopt_report
   src/report/design_figures.cpp
   src/report/checks_figure.cpp
   src/report/page.cpp
+  src/report/review.cpp
   src/report/folder.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/review_assets.cpp
 )
 add_library(springopt::report ALIAS springopt_report)
 target_link_libraries(springopt_report PUBLIC springopt_lib PRIVATE Threads::Threads)
@@ -218,6 +228,31 @@ if(SPRINGOPT_BUILD_TESTS)
   add_test(NAME Layers.ReportRunsNoModel
            COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:springopt_report>
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_report_model.cmake)
+  # review.html in a real browser (docs/TESTING.md, "The review page in a browser"): Debian's
+  # chromium headless, driven over its DevTools protocol by a Python script (python3-websocket),
+  # clicks through the paper's and a vendor list's review pages; the second entry gives the
+  # page a deliberate fault (a click shows the next design) and passes only if it is caught.
+  find_program(SPRINGOPT_CHROMIUM NAMES chromium chromium-browser)
+  if(NOT SPRINGOPT_CHROMIUM)
+    set(SPRINGOPT_CHROMIUM chromium)  # the test then fails, saying so: tools/install-deps.sh installs it
+  endif()
+  set(review_out ${CMAKE_CURRENT_BINARY_DIR}/review-test)
+  add_test(NAME Review.Reports
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/make_reports.sh $<TARGET_FILE:springopt>
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${review_out})
+  set_tests_properties(Review.Reports PROPERTIES FIXTURES_SETUP review_reports TIMEOUT 300)
+  set(review_args --chromium ${SPRINGOPT_CHROMIUM} --cli $<TARGET_FILE:springopt>
+      --problem ${CMAKE_CURRENT_SOURCE_DIR}/problems/zhang2020.json --results ${review_out}/zhang2020.json
+      --page ${review_out}/zhang2020-report/review.html)
+  add_test(NAME Review.BrowserClickShowsTheClickedDesign
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/review_click.py ${review_args}
+                   --vendor-page ${review_out}/vendor-example-report/review.html
+                   --vendor-problem ${CMAKE_CURRENT_SOURCE_DIR}/problems/vendor-example.json
+                   --vendor-results ${review_out}/vendor-example.json)
+  add_test(NAME Review.BrowserCatchesAWrongClick
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/review_click.py ${review_args} --fault)
+  set_tests_properties(Review.BrowserClickShowsTheClickedDesign Review.BrowserCatchesAWrongClick
+                       PROPERTIES FIXTURES_REQUIRED review_reports TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   include(GoogleTest)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
   foreach(src ${test_sources})

@@ -123,4 +123,29 @@ DesignMaps design_maps(const Problem& p, const Evaluation& recorded, const Desig
   return m;
 }
 
+std::vector<std::pair<std::size_t, DesignMaps>> review_maps(const Problem& p, const SearchOutcome& out,
+                                                            const DesignMapOptions& o, std::size_t max_designs) {
+  std::string why;
+  if (!o.valid(&why)) throw std::invalid_argument("review_maps: " + why);
+  DesignMapOptions coarse = o;
+  coarse.ny = std::min(o.ny, 40);
+  coarse.ntheta = std::min(o.ntheta, 48);
+  coarse.tension_samples = 11;
+  coarse.progress = nullptr;
+  std::vector<bool> take(out.evaluations.size(), out.evaluations.size() <= max_designs);
+  auto mark = [&](std::size_t id) {
+    if (id < take.size()) take[id] = true;
+  };
+  for (std::size_t id : out.pareto_front) mark(id);
+  for (std::size_t id : out.optimal_set) mark(id);
+  if (out.selected) mark(*out.selected);
+  if (out.runner_up) mark(*out.runner_up);
+  std::vector<std::pair<std::size_t, DesignMaps>> maps;
+  for (std::size_t id = 0; id < take.size(); ++id)
+    if (take[id])
+      maps.emplace_back(id, design_maps(p, out.evaluations[id], coarse, "design #" + std::to_string(id) + " (review page)",
+                                        "design #" + std::to_string(id)));
+  return maps;
+}
+
 }  // namespace springopt

@@ -204,5 +204,42 @@ TEST(DesignMaps, InvalidOptionsAreRefusedWithTheirReason) {
   }
 }
 
+// review_maps (review.html's maps): every design of a small outcome, only the marked ones
+// and the front of a large one (max_designs), each on the grid coarsened to at most 40 × 48
+// and equal, node by node, to design_maps of that design on that grid.
+TEST(DesignMaps, ReviewMapsCoverEveryDesignOrOnlyTheMarkedOnesOnTheCoarseGrid) {
+  const Problem& p = paper_problem();
+  SearchOutcome out;
+  for (double n : {5.0, 10.0, 15.0}) {
+    Evaluation e = recorded_paper_choice();
+    e.design.n = n;
+    e.spring = make_spring(p, e.design);
+    out.evaluations.push_back(e);
+  }
+  out.selected = 2;
+  out.pareto_front = {1, 2};
+  DesignMapOptions o;  // the paper's 120 × 148: coarsened
+  o.threads = 2;
+  const auto all = review_maps(p, out, o, 3);
+  ASSERT_EQ(all.size(), 3u);
+  const auto marked = review_maps(p, out, o, 2);
+  ASSERT_EQ(marked.size(), 2u);
+  EXPECT_EQ(marked[0].first, 1u);
+  EXPECT_EQ(marked[1].first, 2u);
+  DesignMapOptions coarse = o;
+  coarse.ny = 40;
+  coarse.ntheta = 48;
+  coarse.tension_samples = 11;
+  for (const auto& [id, m] : all) {
+    EXPECT_EQ(m.ny, 40);
+    EXPECT_EQ(m.ntheta, 48);
+    const DesignMaps own = design_maps(p, out.evaluations[id], coarse, "t", "t");
+    ASSERT_EQ(m.map.size(), own.map.size());
+    for (std::size_t k = 0; k < own.map.size(); ++k) ASSERT_EQ(m.map[k].reason, own.map[k].reason) << id << " " << k;
+  }
+  o.ny = 1;
+  EXPECT_THROW(review_maps(p, out, o), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace springopt

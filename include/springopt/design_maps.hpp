@@ -11,11 +11,13 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "springopt/evaluate.hpp"
 #include "springopt/parallel.hpp"
 #include "springopt/problem.hpp"
+#include "springopt/search.hpp"
 #include "springopt/workspace.hpp"
 
 namespace springopt {
@@ -97,6 +99,17 @@ struct DesignFigureData {
   std::vector<std::string> problem_notes;
   int ny = 0, ntheta = 0;  ///< the map grid the maps were asked for (DesignMapOptions)
   std::optional<DesignMaps> selected, reference;
+  /// The maps the review page shows when a design is clicked (review_maps), by design id.
+  std::vector<std::pair<std::size_t, DesignMaps>> review;
 };
+
+/// The review page's maps (review.html, docs/REPORT.md "The review page"): every design of
+/// `out` when it holds at most `max_designs` evaluations, else the front, the optimal set,
+/// the selected design and the runner-up; each on the grid of `o` coarsened to at most
+/// 40 × 48 cells (a click shows where the design is feasible and why not, not the area),
+/// with the shortest tension curve and no progress. Throws std::invalid_argument when `o`
+/// is not valid().
+std::vector<std::pair<std::size_t, DesignMaps>> review_maps(const Problem& p, const SearchOutcome& out,
+                                                            const DesignMapOptions& o, std::size_t max_designs = 2000);
 
 }  // namespace springopt

@@ -51,6 +51,7 @@ DesignFigureData design_figure_data(const Results& r, const DesignMapOptions& mo
   const std::optional<std::size_t> ref = r.reference ? std::optional<std::size_t>(r.reference->id) : std::nullopt;
   if (sel) d.selected = maps(*sel, "selected design");
   if (ref && ref != sel) d.reference = maps(*ref, r.study.reference_label.empty() ? "reference" : r.study.reference_label);
+  d.review = review_maps(*r.problem, r.outcome, mo);  // review.html's maps (docs/REPORT.md)
   return d;
 }
 

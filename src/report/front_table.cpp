@@ -70,7 +70,7 @@ std::string front_table(const Results& r, const FrontSummary& front, const std::
   return h.str();
 }
 
-std::string datasheet_table(const Datasheet& ds) {
+std::vector<std::vector<std::string>> datasheet_cells(const Datasheet& ds) {
   std::vector<std::vector<std::string>> body = {
       {"outside / inside / mean diameter OD, ID, D", cell(ds.OD_mm) + " / " + cell(ds.ID_mm) + " / " + cell(ds.D_mm) + " mm"},
       {"wire diameter d", cell(ds.d_mm) + " mm"},
@@ -94,9 +94,13 @@ std::string datasheet_table(const Datasheet& ds) {
                         Pose{"shortest", ds.L2_mm, ds.F2_N, ds.L2_y_mm, ds.L2_theta}})
     body.push_back({std::string(p.name) + " length in the workspace (force, pose y, θ)",
                     cell(p.length_mm) + " mm (" + cell(p.force_N) + " N; y = " + cell(p.y_mm) + " mm, θ = " + cell(p.theta) + " rad)"});
+  return body;
+}
+
+std::string datasheet_table(const Datasheet& ds) {
   std::vector<std::vector<std::string>> line;
   for (const ForcePoint& p : force_deflection(ds)) line.push_back({p.point, cell(p.length_mm), cell(p.force_N)});
-  return table({"quantity", "value"}, body) + (line.empty() ? "" : "<p>Force–deflection line (straight spring):</p>\n" +
+  return table({"quantity", "value"}, datasheet_cells(ds)) + (line.empty() ? "" : "<p>Force–deflection line (straight spring):</p>\n" +
                                                                   table({"point", "length mm", "force N"}, line));
 }
 

@@ -26,5 +26,7 @@ std::string front_table(const Results& r, const FrontSummary& front, const std::
 
 /// HTML for one design's data sheet: the quantities, then the force–deflection line.
 std::string datasheet_table(const Datasheet& ds);
+/// The data sheet's (quantity, value) rows, as datasheet_table shows them (and review.html).
+std::vector<std::vector<std::string>> datasheet_cells(const Datasheet& ds);
 
 }  // namespace springopt::report_html

@@ -11,6 +11,7 @@
 #include "front_table.hpp"
 #include "gnuplot.hpp"
 #include "html.hpp"
+#include "review.hpp"
 #include "springopt/datasheet.hpp"
 #include "springopt/enum_names.hpp"
 #include "springopt/front_selection.hpp"
@@ -173,6 +174,8 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Design review: " << html(name)
     << " (springopt)</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n";
   h << "<h1>Design review of the spring of a cable-driven hybrid joint: " << html(name) << "</h1>\n";
+  h << "<p>Interactive review (click any design for its data sheet, reasons and workspace map; filters; comparison): "
+       "<a href=\"review.html\">review.html</a>.</p>\n";
   h << "<p class=\"verdict\"><strong>" << html(verdict(results)) << "</strong></p>\n";
   if (results.problem && !results.problem->description.empty()) h << "<p>" << html(results.problem->description) << "</p>\n";
   std::vector<std::vector<std::string>> info = {
@@ -357,6 +360,7 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
        "docs/REPORT.md of springopt describes each figure.</p>\n";
   h << "</body>\n</html>\n";
   write_text(dir / "index.html", h.str());
+  write_text(dir / "review.html", review_html(review_page(results, dd, rows, mk, front, sheets, o.results_file)));
   write_text(dir / kMarker, std::string("springopt report ") + SPRINGOPT_VERSION + "\n");
   return out;
 }

@@ -15,6 +15,7 @@
 #include "springopt/output_file.hpp"  // TextSink
 #include "springopt/problem.hpp"
 #include "springopt/results.hpp"
+#include "springopt/review_page.hpp"
 #include "springopt/run_times.hpp"
 #include "springopt/search.hpp"
 #include "springopt/workspace.hpp"
@@ -150,5 +151,11 @@ std::string edited_document_text(const Problem& p, const std::string& synced, in
 /// naming p.file, the JSON path, the value and the rule), catalogues resolved against the
 /// folder of p.file, and p.file kept.
 Problem reparse_edited(const Problem& p, const std::string& synced);
+
+// ---- the report's review page --------------------------------------------------------------
+/// The review page's embedded data (review.html, docs/REPORT.md "The review page"): the page
+/// model as one line of JSON, undefined numbers as null, each map as a string of one reason
+/// digit a node. Defined in src/io/review_page.cpp.
+std::string review_page_text(const ReviewPage& p);
 
 }  // namespace springopt
