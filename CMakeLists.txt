@@ -306,3 +306,6 @@ endif()
 # cmake --install, springoptConfig.cmake, springopt.pc, springopt/version.hpp (and the
 # consumer test when the tests are built): cmake/springoptInstall.cmake.
 include(cmake/springoptInstall.cmake)
+
+# The Debian package (cpack -G DEB; tools/make-deb.sh, docs/INSTALL.md) and the man page.
+include(cmake/springoptPackage.cmake)

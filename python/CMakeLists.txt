@@ -19,6 +19,9 @@ else()
   endif()
 endif()
 
+# The Python the module is built for, for the Debian package's Depends (cmake/springoptPackage.cmake).
+set(SPRINGOPT_PYTHON_VERSION "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}" CACHE INTERNAL "")
+
 # The module links the static library into a shared object: its code must be PIC.
 set_target_properties(springopt_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(springopt_lib PRIVATE -fno-semantic-interposition)

@@ -8,7 +8,7 @@ pkgs=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libgsl-dev nlohmann-json3-de
       clang libclang-rt-14-dev
       pybind11-dev python3-dev python3-numpy python3-pytest
       chromium python3-websocket
-      python3-venv python3-setuptools python3-pip help2man dpkg-dev)
+      python3-venv python3-setuptools python3-wheel python3-pip help2man dpkg-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
