@@ -253,6 +253,11 @@ if(SPRINGOPT_BUILD_TESTS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/review_click.py ${review_args} --fault)
   set_tests_properties(Review.BrowserClickShowsTheClickedDesign Review.BrowserCatchesAWrongClick
                        PROPERTIES FIXTURES_REQUIRED review_reports TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # No gnuplot warning in the report of any shipped problem but the scale benchmarks.
+  add_test(NAME Report.NoGnuplotWarningOnAShippedProblem
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_warnings.sh $<TARGET_FILE:springopt>
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report-warnings)
+  set_tests_properties(Report.NoGnuplotWarningOnAShippedProblem PROPERTIES TIMEOUT 900 LABELS slow)
   include(GoogleTest)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
   foreach(src ${test_sources})

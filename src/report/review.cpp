@@ -95,7 +95,7 @@ ReviewPage review_page(const Results& results, const DesignFigureData& dd, const
   ReviewPage p;
   p.title = problem_name(results);
   p.results_file = results_file;
-  for (const FigureDef& f : figure_table()) p.axes.push_back({f.name, f.unit, f.definition});
+  for (const FigureDef& f : figure_table()) p.axes.push_back({f.name, axis_unit(&f, rows), f.definition});
   for (const Objective& o : results.study.objectives) p.objectives.push_back({o.figure, o.maximise});
   p.verdict = verdict(results);
   for (const FigureConstraint& c : results.study.constraints) p.constraints.push_back({c.figure, c.check, c.at_least, c.value});

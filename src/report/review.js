@@ -22,8 +22,8 @@
     if (a >= 1e6 || a < 1e-3) return v.toExponential((p || 6) - 1).replace(/\.?0+e/, "e");
     return String(Number(v.toPrecision(p || 6)));
   }
-  // The unit of an axis as the figure table states it; "currency" is the stock list's (EUR).
-  function unitOf(a) { return a.unit === "currency" ? "EUR" : a.unit === "1" ? "" : a.unit; }
+  // The unit of an axis in words (the report's axis_unit: the list's currency for a price, "" for a ratio).
+  function unitOf(a) { return a.unit; }
   function axisLabel(a) { const u = unitOf(a); return a.name + (u ? " [" + u + "]" : ""); }
   function value(d, name) { const i = axisIndex[name]; return i === undefined ? null : d.values[i]; }
   function el(tag, attrs, text) {
@@ -97,9 +97,10 @@
   filters.material.appendChild(el("option", { value: "" }, "every material"));
   D.materials.forEach(m => filters.material.appendChild(el("option", { value: String(m.id) }, m.text)));
   fbar.append(" ", filters.material);
-  filters.price = el("input", { type: "number", id: "f-price", step: "any", placeholder: "max price EUR" });
+  const currency = D.axes[axisIndex["price"]] ? D.axes[axisIndex["price"]].unit : "";
+  filters.price = el("input", { type: "number", id: "f-price", step: "any", placeholder: "max price" });
   filters.stock = el("input", { type: "number", id: "f-stock", step: "1", placeholder: "min stock" });
-  if (hasVendor) fbar.append(" price ≤ ", filters.price, " EUR, stock ≥ ", filters.stock);
+  if (hasVendor) fbar.append(" price ≤ ", filters.price, " " + currency + ", stock ≥ ", filters.stock);
   filters.zoom = el("input", { type: "checkbox", id: "f-zoom" });
   fbar.append(" ", filters.zoom, el("label", { for: "f-zoom" }, " zoom on the front"));
   const count = el("span", { id: "f-count", class: "muted" });

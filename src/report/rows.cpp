@@ -120,4 +120,21 @@ double row_figure(const Row& r, const std::string& name) {
   return f ? f->value(*r.e) : kNaN;
 }
 
+// The unit of an axis in words: f_J's own (SI) for the stiffness indices, the list's
+// currency for a price (the designs' currency when they agree), none for a ratio.
+std::string axis_unit(const FigureDef* d, const std::vector<Row>& rows) {
+  if (!d) return "?";
+  const std::string u = d->unit;
+  if (u == "f_J") return "SI";
+  if (u == "1") return "";
+  if (u != "currency") return u;
+  std::string c;
+  for (const Row& r : rows)
+    if (r.e->design.vendor && !r.e->design.vendor->currency.empty()) {
+      if (!c.empty() && c != r.e->design.vendor->currency) return "the list's currency";
+      c = r.e->design.vendor->currency;
+    }
+  return c.empty() ? "the list's currency" : c;
+}
+
 }  // namespace springopt::report_detail

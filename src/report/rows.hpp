@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "format.hpp"
+#include "springopt/figures.hpp"
 #include "springopt/results.hpp"
 
 namespace springopt::report_detail {
@@ -63,5 +64,10 @@ Marks marks_of(const SearchOutcome& out, std::optional<std::size_t> reference, c
 
 /// The value of figure `name` (figures.hpp) of a row; NaN for a name that is no figure.
 double row_figure(const Row& r, const std::string& name);
+
+/// The unit of figure `d` on an axis, in words: "SI" for the stiffness indices (unit f_J),
+/// the stock list's currency for a price (the rows' currency when they agree, else "the
+/// list's currency"), "" for a ratio or count (unit 1), else the figure table's; "?" for none.
+std::string axis_unit(const FigureDef* d, const std::vector<Row>& rows);
 
 }  // namespace springopt::report_detail
