@@ -103,12 +103,19 @@ const char* kCss =
     ".files{color:#666}.note{background:#fff6d6;border-left:4px solid #e0b000;padding:.4em .8em;margin:.4em 0}"
     "pre{background:#f6f6f6;padding:.6em;white-space:pre-wrap}code{background:#f3f3f3}";
 
-}  // namespace
+// The page's model: the results' rows (with their verdict texts and whether a stage searched
+// them), the marked designs, the front and the data sheets, as index.html and review.html use them.
+struct Page {
+  const Results& results;
+  const DesignFigureData& dd;
+  const ReportOptions& o;
+  std::vector<Row> rows;
+  Marks mk;
+  FrontSummary front;
+  std::vector<std::optional<Datasheet>> sheets;
+};
 
-ReportOutcome write_report(const Results& results, const DesignFigureData& dd, const ReportOptions& o, const std::string& dir_name) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const fs::path dir(dir_name);
-  ReportOutcome out;
+Page page_of(const Results& results, const DesignFigureData& dd, const ReportOptions& o) {
   const SearchOutcome& outcome = results.outcome;
   std::vector<Row> rows = rows_of(outcome);
   for (Row& r : rows) r.admissible_text = admissibility_text(results, r.id);
@@ -117,17 +124,19 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
     for (const StageOutcome& st : outcome.stages) members.insert(st.members.begin(), st.members.end());
     for (Row& r : rows) r.searched = members.count(r.id) > 0;
   }
-  const SearchSpec& study = results.study;
   const std::optional<std::size_t> ref_id = results.reference ? std::optional<std::size_t>(results.reference->id) : std::nullopt;
-  const Marks mk = marks_of(outcome, ref_id, study.reference_label);
-  const FrontSummary front = front_summary(study, outcome);
-  const std::vector<std::optional<Datasheet>> sheets = datasheets_of(results);
-  for (const std::string& n : dd.problem_notes) out.notes.push_back(n);
-  if (!results.problem)
-    out.notes.push_back("Data sheets (of the selected design, and the front table's data-sheet columns): omitted, they are "
-                        "computed in the problem (its /checks end coils and ends, its /tolerances grade); pass --problem "
-                        "PROBLEM.json.");
+  Marks mk = marks_of(outcome, ref_id, results.study.reference_label);
+  return Page{results, dd, o, std::move(rows), std::move(mk), front_summary(results.study, outcome), datasheets_of(results)};
+}
 
+// The figures of every section, in the page's order; what is left out goes to out->notes.
+std::vector<Fig> figures_of(const Page& pg, ReportOutcome* out_ptr) {
+  ReportOutcome& out = *out_ptr;
+  const DesignFigureData& dd = pg.dd;
+  const FrontSummary& front = pg.front;
+  const Results& results = pg.results;
+  const std::vector<Row>& rows = pg.rows;
+  const Marks& mk = pg.mk;
   std::vector<Fig> figs;
   for (auto& f : pareto_figures(results, front, rows, mk, &out.notes)) figs.push_back(std::move(f));
   for (auto& f : stage_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
@@ -155,20 +164,30 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
                         "the selected design in (see above).");
   }
   for (auto& f : checks_figures(results, rows, mk, &out.notes)) figs.push_back(std::move(f));
+  return figs;
 
-  // Data, scripts, images.
-  for (const Fig& f : figs) {
-    for (const auto& [name, text] : f.files) write_text(dir / name, text);
-    write_text(dir / (f.meta.stem + ".gp"), script_of(f));
-  }
-  for (const Fig& f : figs) {
-    const std::string warn = run_gnuplot(o.gnuplot, dir, f.meta.stem);
-    if (!warn.empty()) out.notes.push_back("gnuplot, " + f.meta.stem + ".gp: " + warn);
-    out.figures.push_back(f.meta);
-  }
-  const std::string gp_version = gnuplot_version(o.gnuplot, dir);
+}
 
-  // index.html
+// Numbers the figures of the page in the order the sections show them.
+struct FigureNumbers {
+  const std::vector<ReportFigure>& figures;
+  int number = 1;
+  std::string section(const std::string& name) {
+    std::string h;
+    for (const ReportFigure& f : figures)
+      if (f.section == name) h += figure_html(f, number++);
+    return h;
+  }
+};
+
+// The title, verdict, the run's table and the notes.
+std::string head_html(const Page& pg, const ReportOutcome& out, const std::string& gp_version) {
+  const DesignFigureData& dd = pg.dd;
+  const ReportOptions& o = pg.o;
+  const Results& results = pg.results;
+  const SearchOutcome& outcome = results.outcome;
+  const SearchSpec& study = results.study;
+  const std::vector<Row>& rows = pg.rows;
   std::ostringstream h;
   const std::string name = problem_name(results);
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Design review: " << html(name)
@@ -206,6 +225,18 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
     h << table({"designs", "rule", "kind", "status"}, body);
   }
 
+  return h.str();
+}
+
+// Why designs are out, the selection rule, the selected design, the optimal set, runner-up, reference.
+std::string selection_html(const Page& pg) {
+  const std::vector<std::optional<Datasheet>>& sheets = pg.sheets;
+  const Results& results = pg.results;
+  const SearchOutcome& outcome = results.outcome;
+  const SearchSpec& study = results.study;
+  const std::vector<Row>& rows = pg.rows;
+  const Marks& mk = pg.mk;
+  std::ostringstream h;
   // Selection.
   h << "<h2 id=\"selection\">Selection</h2>\n";
   std::vector<std::vector<std::string>> crit;
@@ -252,15 +283,16 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
       << margin_table(results, *mk.reference, rows, mk);
   }
 
-  int number = 1;
-  auto section_figs = [&](const std::string& section) {
-    for (const ReportFigure& f : out.figures)
-      if (f.section == section) h << figure_html(f, number++);
-  };
-  h << "<h2 id=\"pareto\">Pareto front</h2>\n";
-  section_figs("pareto");
-  h << report_html::front_table(results, front, sheets);
+  return h.str();
+}
 
+// Each stage's summary, members and figures.
+std::string stages_html(const Page& pg, FigureNumbers* numbers) {
+  const Results& results = pg.results;
+  const SearchOutcome& outcome = results.outcome;
+  const std::vector<Row>& rows = pg.rows;
+  const Marks& mk = pg.mk;
+  std::ostringstream h;
   // Stages.
   h << "<h2 id=\"stages\">Stages</h2>\n";
   for (std::size_t si = 0; si < outcome.stages.size(); ++si) {
@@ -305,9 +337,18 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
       h << "</tr>\n";
     }
     h << "</table></details>\n";
-    section_figs("stage" + std::to_string(si + 1));
+    h << numbers->section("stage" + std::to_string(si + 1));
   }
 
+  return h.str();
+}
+
+// The selected design in the joint and the manufacturability checks.
+std::string design_and_checks_html(const Page& pg, FigureNumbers* numbers) {
+  const DesignFigureData& dd = pg.dd;
+  const std::vector<Row>& rows = pg.rows;
+  const Marks& mk = pg.mk;
+  std::ostringstream h;
   h << "<h2 id=\"design\">The selected design in the joint</h2>\n";
   if (dd.problem_source) {
     h << "<p>Recomputed from the problem (" << html(*dd.problem_source) << ") on a " << dd.ntheta + 1 << " × " << dd.ny + 1
@@ -315,7 +356,7 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
   } else {
     h << "<p class=\"note\">Not available: no problem to re-evaluate the design in (see Notes). Pass <code>--problem PROBLEM.json</code>.</p>\n";
   }
-  section_figs("design");
+  h << numbers->section("design");
 
   h << "<h2 id=\"checks\">Manufacturability checks</h2>\n";
   bool any_checks = false;
@@ -324,7 +365,7 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
     h << "<p class=\"note\">The designs in this results file carry no manufacturability checks (no \"checks\" object per "
          "design), so there is no checks figure.</p>\n";
   } else {
-    section_figs("checks");
+    h << numbers->section("checks");
     if (mk.selected && *mk.selected < rows.size() && !rows[*mk.selected].checks.empty()) {
       std::vector<std::vector<std::string>> body;
       for (const CheckResult* c : rows[*mk.selected].checks)
@@ -336,6 +377,16 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
     }
   }
 
+  return h.str();
+}
+
+// NLopt, the timings and the files.
+std::string tail_html(const Page& pg, ReportOutcome* out_ptr, std::chrono::steady_clock::time_point t0) {
+  ReportOutcome& out = *out_ptr;
+  const ReportOptions& o = pg.o;
+  const Results& results = pg.results;
+  const SearchOutcome& outcome = results.outcome;
+  std::ostringstream h;
   if (!outcome.nlopt.empty()) {
     h << "<h2 id=\"nlopt\">NLopt</h2>\n";
     std::vector<std::vector<std::string>> body;
@@ -359,8 +410,46 @@ ReportOutcome write_report(const Results& results, const DesignFigureData& dd, c
        "and the data (<code>.dat</code>) it was drawn from: run <code>gnuplot NAME.gp</code> here to draw it again. "
        "docs/REPORT.md of springopt describes each figure.</p>\n";
   h << "</body>\n</html>\n";
-  write_text(dir / "index.html", h.str());
-  write_text(dir / "review.html", review_html(review_page(results, dd, rows, mk, front, sheets, o.results_file)));
+  return h.str();
+}
+
+}  // namespace
+
+ReportOutcome write_report(const Results& results, const DesignFigureData& dd, const ReportOptions& o, const std::string& dir_name) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(dir_name);
+  ReportOutcome out;
+  const Page pg = page_of(results, dd, o);
+  for (const std::string& n : dd.problem_notes) out.notes.push_back(n);
+  if (!results.problem)
+    out.notes.push_back("Data sheets (of the selected design, and the front table's data-sheet columns): omitted, they are "
+                        "computed in the problem (its /checks end coils and ends, its /tolerances grade); pass --problem "
+                        "PROBLEM.json.");
+  const std::vector<Fig> figs = figures_of(pg, &out);
+  // Data, scripts, images.
+  for (const Fig& f : figs) {
+    for (const auto& [name, text] : f.files) write_text(dir / name, text);
+    write_text(dir / (f.meta.stem + ".gp"), script_of(f));
+  }
+  for (const Fig& f : figs) {
+    const std::string warn = run_gnuplot(o.gnuplot, dir, f.meta.stem);
+    if (!warn.empty()) out.notes.push_back("gnuplot, " + f.meta.stem + ".gp: " + warn);
+    out.figures.push_back(f.meta);
+  }
+  const std::string gp_version = gnuplot_version(o.gnuplot, dir);
+
+  FigureNumbers numbers{out.figures};
+  // One piece after the other: the figures are numbered in this order.
+  std::string h = head_html(pg, out, gp_version);
+  h += selection_html(pg);
+  h += "<h2 id=\"pareto\">Pareto front</h2>\n";
+  h += numbers.section("pareto");
+  h += report_html::front_table(results, pg.front, pg.sheets);
+  h += stages_html(pg, &numbers);
+  h += design_and_checks_html(pg, &numbers);
+  h += tail_html(pg, &out, t0);
+  write_text(dir / "index.html", h);
+  write_text(dir / "review.html", review_html(review_page(results, dd, pg.rows, pg.mk, pg.front, pg.sheets, o.results_file)));
   write_text(dir / kMarker, std::string("springopt report ") + SPRINGOPT_VERSION + "\n");
   return out;
 }
