@@ -348,6 +348,34 @@ TEST_F(Report, AResultWithoutAdmissibleDesignsStillGetsItsStageFigures) {
   EXPECT_NE(html.find("No admissible design"), std::string::npos);
 }
 
+// The launcher (posix_spawn, no shell): a folder whose name a shell would split or unquote
+// still gets its figures, and gnuplot's exit status reaches the caller as an error naming
+// the script and the status (a launcher that dropped it would write a page without figures).
+TEST_F(Report, GnuplotRunsWithoutAShellAndItsFailureIsAnError) {
+  const Results res = load_results(results_.string());
+  const fs::path odd = root_ / "a folder with 'quotes' & $HOME";
+  fs::create_directories(odd);
+  ReportOptions o;
+  o.gnuplot = find_program("gnuplot");
+  ASSERT_FALSE(o.gnuplot.empty());
+  const ReportOutcome out = write_report(res, DesignFigureData{}, o, odd.string());
+  EXPECT_TRUE(valid_png(odd / "pareto.png"));
+  EXPECT_TRUE(fs::is_regular_file(odd / "review.html"));
+  const fs::path fake = root_ / "fails.sh";
+  write(fake, "#!/bin/sh\necho 'broken on purpose' >&2\nexit 3\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  o.gnuplot = fake.string();
+  const fs::path bad = root_ / "bad";
+  fs::create_directories(bad);
+  try {
+    write_report(res, DesignFigureData{}, o, bad.string());
+    ADD_FAILURE() << "a failing gnuplot did not throw";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("gnuplot failed on pareto.gp (exit status 3): broken on purpose"), std::string::npos) << m;
+  }
+}
+
 // ---- Stage views -------------------------------------------------------------------------
 
 Evaluation design(int n, int material, double R, double r, double A_w, double min_fJ) {

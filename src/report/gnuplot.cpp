@@ -3,14 +3,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 
 namespace springopt::report_detail {
 namespace {
@@ -33,12 +39,6 @@ std::string gq(const std::string& s) {
   return o + "\"";
 }
 
-/// A shell single-quoted word.
-std::string shq(const std::string& s) {
-  std::string o = "'";
-  for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return o + "'";
-}
 
 
 /// A gnuplot tic format with enough significant digits to tell the tics of [lo, hi] apart
@@ -114,15 +114,39 @@ static bool valid_svg(const fs::path& file) {
   return (s.rfind("<?xml", 0) == 0 || s.rfind("<svg", 0) == 0) && s.find("</svg>") != std::string::npos;
 }
 
+namespace {
+
+// Runs `args` (args[0] looked up on PATH unless it has a '/') in the folder `cwd`, with its
+// stdout and stderr written to the file `output`, and waits for it: posix_spawn, no shell,
+// so no quoting of paths. Returns the exit status, or -1 when it cannot be started or did
+// not exit (a signal).
+int run_program(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& output) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
+  pid_t pid = 0;
+  const int e = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (e != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) == -1)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
 /// Runs gnuplot on STEM.gp in `dir`; returns its warnings (empty if none).
 std::string run_gnuplot(const std::string& gnuplot, const fs::path& dir, const std::string& stem) {
-  const std::string log = stem + ".log";
-  const std::string cmd = "cd " + shq(dir.string()) + " && " + shq(gnuplot) + " " + shq(stem + ".gp") + " > " + shq(log) + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::string messages = read_text(dir / log);
-  fs::remove(dir / log);
-  const bool exited = status != -1 && WIFEXITED(status);
-  const int rc = exited ? WEXITSTATUS(status) : -1;
+  const fs::path log = fs::absolute(dir / (stem + ".log"));
+  const int rc = run_program({gnuplot, stem + ".gp"}, dir, log);
+  std::string messages = read_text(log);
+  fs::remove(log);
   if (rc != 0)
     throw std::runtime_error("gnuplot failed on " + stem + ".gp (exit status " + std::to_string(rc) + "): " + messages);
   if (!valid_png(dir / (stem + ".png")))
@@ -134,9 +158,8 @@ std::string run_gnuplot(const std::string& gnuplot, const fs::path& dir, const s
 }
 
 std::string gnuplot_version(const std::string& gnuplot, const fs::path& dir) {
-  const fs::path out = dir / ".gnuplot-version";
-  const std::string cmd = shq(gnuplot) + " --version > " + shq(out.string()) + " 2>&1";
-  std::string v = std::system(cmd.c_str()) == 0 ? read_text(out) : "unknown";
+  const fs::path out = fs::absolute(dir / ".gnuplot-version");
+  std::string v = run_program({gnuplot, "--version"}, "", out) == 0 ? read_text(out) : "unknown";
   fs::remove(out);
   while (!v.empty() && (v.back() == '\n' || v.back() == '\r')) v.pop_back();
   return v;

@@ -15,8 +15,6 @@ namespace springopt::report_detail {
 
 /// A gnuplot double-quoted string literal.
 std::string gq(const std::string& s);
-/// A shell single-quoted word.
-std::string shq(const std::string& s);
 
 /// A gnuplot tic format with enough significant digits to tell the tics of [lo, hi] apart
 /// (a tic step is about an eighth of the span).
@@ -44,7 +42,8 @@ std::string script_of(const Fig& f);
 /// The bytes of `file` ("" if it cannot be read).
 std::string read_text(const fs::path& file);
 
-/// Runs gnuplot on STEM.gp in `dir`; returns its warnings (empty if none). Throws
+/// Runs gnuplot on STEM.gp in `dir` (posix_spawn: no shell; its output to a log file read
+/// back); returns its warnings (empty if none). Throws
 /// std::runtime_error when gnuplot fails or does not write a valid STEM.png and STEM.svg.
 std::string run_gnuplot(const std::string& gnuplot, const fs::path& dir, const std::string& stem);
 
