@@ -12,7 +12,7 @@ if(SPRINGOPT_HELP2MAN)
   set(_man ${CMAKE_CURRENT_BINARY_DIR}/man/springopt.1)
   add_custom_command(OUTPUT ${_man}.gz
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man
-    COMMAND ${SPRINGOPT_HELP2MAN} --no-info --no-discard-stderr --section=1
+    COMMAND ${SPRINGOPT_HELP2MAN} --locale=C.UTF-8 --no-info --no-discard-stderr --section=1
             "--name=choose the spring of a cable-driven hybrid joint" --output=${_man} $<TARGET_FILE:springopt>
     COMMAND gzip -9nf ${_man}
     DEPENDS springopt VERBATIM)

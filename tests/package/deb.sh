@@ -39,6 +39,7 @@ done
 root="$work/root"
 dpkg -x "$deb" "$root"
 zcat "$root/usr/share/man/man1/springopt.1.gz" | grep -q '^\.TH SPRINGOPT "1"' || fail "springopt.1 is not a man page"
+zcat "$root/usr/share/man/man1/springopt.1.gz" | grep -q '—' || fail "springopt.1 lost the --help text's UTF-8 (help2man needs --locale=C.UTF-8)"
 design=n=10,material=4,R=0.015,r=0.0015
 "$root/usr/bin/springopt" evaluate "$root/usr/share/springopt/problems/zhang2020.json" --design $design > "$work/installed.json"
 "$build/springopt" evaluate "$build/../problems/zhang2020.json" --design $design > "$work/built.json" 2>/dev/null ||
