@@ -112,5 +112,5 @@ if(SPRINGOPT_BUILD_TESTS AND NOT SPRINGOPT_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                    -DWORK=${CMAKE_BINARY_DIR}/consumer-test -DVERSION=${PROJECT_VERSION}
                    -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_SOURCE_DIR}/tests/consumer/run.cmake)
-  set_tests_properties(Install.ConsumerBuildsAgainstTheInstalledTree PROPERTIES TIMEOUT 300 LABELS slow)
+  set_tests_properties(Install.ConsumerBuildsAgainstTheInstalledTree PROPERTIES TIMEOUT 300 LABELS slow RESOURCE_LOCK build_tree)
 endif()

@@ -51,10 +51,12 @@ include(CPack)
 if(SPRINGOPT_BUILD_TESTS AND NOT SPRINGOPT_SANITIZE AND SPRINGOPT_HELP2MAN)
   add_test(NAME Package.DebHoldsEverythingAndEvaluates
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/package/deb.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/deb-test ${PROJECT_VERSION})
-  set_tests_properties(Package.DebHoldsEverythingAndEvaluates PROPERTIES TIMEOUT 600 LABELS slow)
+  # cpack builds the preinstall target in this build folder, and pip builds the module there:
+  # never two builds of one folder at once (with the consumer test's install, which reads it).
+  set_tests_properties(Package.DebHoldsEverythingAndEvaluates PROPERTIES TIMEOUT 600 LABELS slow RESOURCE_LOCK build_tree)
 endif()
 if(SPRINGOPT_BUILD_TESTS AND NOT SPRINGOPT_SANITIZE AND TARGET springopt_python)
   add_test(NAME Package.PipInstallsIntoAVenv
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/package/pip.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/pip-test)
-  set_tests_properties(Package.PipInstallsIntoAVenv PROPERTIES TIMEOUT 600 LABELS slow)
+  set_tests_properties(Package.PipInstallsIntoAVenv PROPERTIES TIMEOUT 600 LABELS slow RESOURCE_LOCK build_tree)
 endif()
