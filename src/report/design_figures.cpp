@@ -92,25 +92,20 @@ Fig workspace_figure(DesignFrame& fr) {
   const Row& row = *fr.dc.row;
   const Limits& lim = fr.dm.limits;
   const DesignMaps& dm = fr.dm;
-  const std::string& who = fr.who;
-  const std::string& mapfile = fr.mapfile;
-  const std::string& range = fr.range;
-  const std::string& degrees = fr.degrees;
-  const double dyy = fr.dyy;
   const int ny = dm.ny, nt = dm.ntheta;
   std::map<Reason, std::size_t>& counts = fr.counts;
-  Fig f = fr.map_figure("workspace", "Workspace of " + who + " in the (θ, y) plane, by the reason of each pose",
+  Fig f = fr.map_figure("workspace", "Workspace of " + fr.who + " in the (θ, y) plane, by the reason of each pose",
                      "Workspace in the (θ, y) plane: feasibility of each pose");
-  f.files = {{mapfile, fr.mapdata}};
+  f.files = {{fr.mapfile, fr.mapdata}};
   std::ostringstream b;
-  b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'y, height of the platform centre [m]'\n" << degrees << range
-    << "set yrange [" << dat(lim.y_min - dyy / 2) << ":" << dat(lim.y_max + dyy / 2) << "]\n"
+  b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'y, height of the platform centre [m]'\n" << fr.degrees << fr.range
+    << "set yrange [" << dat(lim.y_min - fr.dyy / 2) << ":" << dat(lim.y_max + fr.dyy / 2) << "]\n"
     << "set key outside right top Left reverse spacing 1.3 title 'reason (first violated rule)'\n"
     << "set format y '%.3f'\n";
   if (!dm.tension_theta_moved)
     b << "set arrow 1 from " << dat(dm.tension_theta) << ", graph 0 to " << dat(dm.tension_theta)
       << ", graph 1 nohead dt 2 lw 2 lc rgb 'black' front\n";
-  b << "plot '" << mapfile << "' using 1:2:5:6:7 with rgbimage notitle";
+  b << "plot '" << fr.mapfile << "' using 1:2:5:6:7 with rgbimage notitle";
   for (const ReasonStyle& rs : kReasons) {
     const std::size_t c = counts[rs.reason];
     if (!c) continue;
@@ -201,20 +196,15 @@ Fig tensions_figure(DesignFrame& fr) {
 Fig spring_index_figure(DesignFrame& fr) {
   const Spring& s = fr.dm.spring;
   const Limits& lim = fr.dm.limits;
-  const std::string& who = fr.who;
-  const std::string& mapfile = fr.mapfile;
-  const std::string& range = fr.range;
-  const std::string& degrees = fr.degrees;
-  const double dyy = fr.dyy;
   const bool logf = std::isfinite(fr.fpos) && fr.fmax / fr.fpos > 20.0;
-  Fig f = fr.map_figure("spring-index", "Spring stiffness index f of " + who + " over (θ, Δy)",
+  Fig f = fr.map_figure("spring-index", "Spring stiffness index f of " + fr.who + " over (θ, Δy)",
                      "Spring stiffness index f over (θ, Δy = y − H_0)");
   std::ostringstream b;
-  b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'Δy = y − H_0, compression [m]'\n" << degrees << range
-    << "set yrange [" << dat(lim.y_min - s.H0 - dyy / 2) << ":" << dat(lim.y_max - s.H0 + dyy / 2) << "]\n"
+  b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'Δy = y − H_0, compression [m]'\n" << fr.degrees << fr.range
+    << "set yrange [" << dat(lim.y_min - s.H0 - fr.dyy / 2) << ":" << dat(lim.y_max - s.H0 + fr.dyy / 2) << "]\n"
     << kPalette << "set cblabel 'f = k_t · k_r [SI]" << (logf ? ", log scale" : "") << "' offset char 1.5,0\n" << (logf ? "set logscale cb\n" + log_cbtics(fr.fpos, fr.fmax) : "")
     << "set format y '%.3f'\nset format cb '%.4g'\n"
-    << "plot '" << mapfile << "' using 1:3:8 with image notitle\n";
+    << "plot '" << fr.mapfile << "' using 1:3:8 with image notitle\n";
   f.body = b.str();
   f.meta.caption = "Homogenised stiffness index f = k_t·k_r of the spring's stiffness K (eq. 14) at every grid node, "
                    "feasible or not, against θ and the compression Δy = y − H0 (as the paper's Figure 5, drawn as a "
@@ -230,29 +220,24 @@ Fig spring_index_figure(DesignFrame& fr) {
 Fig joint_index_figure(DesignFrame& fr) {
   const Row& row = *fr.dc.row;
   const Limits& lim = fr.dm.limits;
-  const std::string& who = fr.who;
-  const std::string& mapfile = fr.mapfile;
-  const std::string& range = fr.range;
-  const std::string& degrees = fr.degrees;
-  const double dyy = fr.dyy;
   std::map<Reason, std::size_t>& counts = fr.counts;
-  Fig f = fr.map_figure("joint-index", "Joint stiffness index f_J of " + who + " over the workspace",
+  Fig f = fr.map_figure("joint-index", "Joint stiffness index f_J of " + fr.who + " over the workspace",
                      "Joint stiffness index f_J over the feasible workspace");
   const bool logcb = std::isfinite(fr.jmin) && fr.jmin > 0 && fr.jmax / fr.jmin > 20.0;
   std::ostringstream b;
-  b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'y, height of the platform centre [m]'\n" << degrees << range
-    << "set yrange [" << dat(lim.y_min - dyy / 2) << ":" << dat(lim.y_max + dyy / 2) << "]\n"
+  b << "set xlabel 'θ, bending angle [rad]'\nset ylabel 'y, height of the platform centre [m]'\n" << fr.degrees << fr.range
+    << "set yrange [" << dat(lim.y_min - fr.dyy / 2) << ":" << dat(lim.y_max + fr.dyy / 2) << "]\n"
     << kPalette << "set cblabel 'f_J = k_{Jt} · k_{Jr} [SI]" << (logcb ? ", log scale" : "") << "' offset char 1.5,0\n"
     << (logcb ? "set logscale cb\n" + log_cbtics(fr.jmin, fr.jmax) : "") << "set format y '%.3f'\nset format cb '%.3g'\n"
     << "set key below Left reverse\nset bmargin 6\n";
   const bool pose_ok = std::isfinite(row.fJ_theta) && std::isfinite(row.fJ_y);
   if (counts[Reason::feasible] == 0) {
     b << "set label 'no feasible pose on this grid' at graph 0.5, graph 0.5 center front\n";
-    b << "plot '" << mapfile << "' using 1:2:($9) with image notitle, 1/0 notitle\n";
+    b << "plot '" << fr.mapfile << "' using 1:2:($9) with image notitle, 1/0 notitle\n";
   } else {
     if (pose_ok)
       b << "set label 1 '' at " << dat(row.fJ_theta) << "," << dat(row.fJ_y) << " point pt 6 ps 2.5 lw 2.5 lc rgb '" << kSelected << "' front\n";
-    b << "plot '" << mapfile << "' using 1:2:9 with image notitle";
+    b << "plot '" << fr.mapfile << "' using 1:2:9 with image notitle";
     if (pose_ok)
       b << ", \\\n  keyentry with points pt 6 ps 2.5 lw 2.5 lc rgb '" << kSelected << "' title "
         << gq("pose of the recorded min f_J = " + human(row.min_fJ, 6) + " (θ = " + fmt(row.fJ_theta, 4) + " rad, y = " +
