@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,12 +22,18 @@
 namespace springopt {
 
 /// Settings of a report.
+struct ReviewPage;
+
 struct ReportOptions {
   std::string gnuplot = "gnuplot";  ///< the program run for every figure
   std::string results_file;       ///< shown in the HTML ("" if unknown)
   /// The run's threads and timings (run metadata, not part of the Results: run_times()
   /// reads them from the run record beside the results file), shown in the Timings table.
   RunTimes run;
+  /// How review.html's page model becomes the page's inline JSON: the io layer's
+  /// `review_page_text` (io/documents.hpp), which the front end passes in, since the report
+  /// includes no JSON and no io header. Empty: review.html is not written, and a note says so.
+  std::function<std::string(const ReviewPage&)> review_json;
   /// True when gnuplot names a program (non-empty); else false with the rule in *why.
   bool valid(std::string* why = nullptr) const;
 };

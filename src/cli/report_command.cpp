@@ -51,6 +51,7 @@ DesignFigureData design_figure_data(const Results& r, const DesignMapOptions& mo
   const std::optional<std::size_t> ref = r.reference ? std::optional<std::size_t>(r.reference->id) : std::nullopt;
   if (sel) d.selected = maps(*sel, "selected design");
   if (ref && ref != sel) d.reference = maps(*ref, r.study.reference_label.empty() ? "reference" : r.study.reference_label);
+  d.review = review_maps(*r.problem, r.outcome, mo);  // review.html's maps (docs/REPORT.md)
   return d;
 }
 
@@ -69,6 +70,7 @@ int run_report(int argc, char** argv) {
   mo.threads = a.integer("threads", 1, 1024).value_or(0);
   mo.progress = frontend::stderr_progress(a.flag("quiet"));
   o.results_file = a.positional[0];
+  o.review_json = review_page_text;  // review.html's inline data (io/documents.hpp)
 
   const std::string gnuplot = find_program("gnuplot");
   if (gnuplot.empty()) throw InputError("gnuplot not found: install it with `apt-get install gnuplot-nox`");
