@@ -147,7 +147,7 @@ target_link_libraries(springopt_report PUBLIC springopt_lib PRIVATE Threads::Thr
 target_compile_options(springopt_report PRIVATE -Wall -Wextra -Wpedantic)
 
 # The command-line tool.
-add_executable(springopt src/cli/main.cpp src/cli/help.cpp src/cli/progress.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp)
+add_executable(springopt src/cli/main.cpp src/cli/help.cpp src/cli/progress.cpp src/cli/commands.cpp src/cli/args.cpp src/cli/report_command.cpp src/cli/check_command.cpp src/cli/output.cpp)
 target_link_libraries(springopt PRIVATE springopt_report springopt_lib fmt::fmt)
 # Loading the shared libpagmo costs every process about 32 MB before main (its static
 # initialisers build the CEC 2013/2014 benchmark tables; docs/PERFORMANCE.md, "Memory"). The

@@ -45,7 +45,9 @@ extern "C" void remove_temporary_and_reraise(int sig) {
   std::raise(sig);
 }
 
-void install_handlers() {
+}  // namespace
+
+void remove_temporary_on_signals() {
   static std::once_flag once;
   std::call_once(once, [] {
     for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
@@ -58,6 +60,8 @@ void install_handlers() {
     }
   });
 }
+
+namespace {
 
 // Registers the temporary (the caller holds g_write_mutex).
 void track(const fs::path& tmp) {
@@ -100,12 +104,73 @@ void check_target_name(const std::string& file, const std::string& what) {
                      (fs::path(file) / "results.json").string() + ")");
 }
 
+// A path of /proc that names a descriptor: /proc/self/fd/N, /proc/thread-self/fd/N,
+// /proc/PID/fd/N (what /dev/stdout and /dev/fd/N lead to).
+bool is_descriptor_path(const fs::path& p) {
+  const std::string s = p.lexically_normal().string();
+  if (s.rfind("/proc/", 0) != 0) return false;
+  const auto fd = s.find("/fd/", 6);
+  if (fd == std::string::npos) return false;
+  const std::string who = s.substr(6, fd - 6);
+  return who == "self" || who == "thread-self" || (!who.empty() && who.find_first_not_of("0123456789") == std::string::npos);
+}
+
+// True when `file`, or a link of the chain from it, names a descriptor of this process
+// (/dev/stdout is a link to /proc/self/fd/1): written in place, whatever it is.
+bool names_a_descriptor(const fs::path& file) {
+  fs::path p = file;
+  if (is_descriptor_path(p)) return true;
+  for (int hop = 0; hop < 40; ++hop) {
+    std::error_code ec;
+    if (!fs::is_symlink(p, ec)) return false;
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) return false;
+    p = to.is_absolute() ? to : p.parent_path() / to;
+    if (is_descriptor_path(p)) return true;
+  }
+  return false;
+}
+
+// Where `file` is written (see output_file.hpp): in place for a character device, a FIFO
+// or a descriptor of this process; else atomically at the file a symlink chain ends at.
+struct Target {
+  fs::path path;
+  bool in_place = false;
+};
+
+Target resolve_target(const std::string& file, const std::string& what) {
+  check_target_name(file, what);
+  if (names_a_descriptor(file)) return {file, true};
+  struct stat st {};
+  if (::stat(file.c_str(), &st) == 0) {
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return {file, true};
+    if (!S_ISREG(st.st_mode))
+      throw InputError(quoted(what, file) + ": is neither a regular file, a character device nor a FIFO (" +
+                       (S_ISBLK(st.st_mode) ? "a block device" : S_ISSOCK(st.st_mode) ? "a socket" : "a special file") +
+                       "); name a file to write");
+    std::error_code ec;
+    const fs::path real = fs::canonical(file, ec);  // a symlink's target is replaced, not the link
+    return {ec ? fs::path(file) : real, false};
+  }
+  struct stat lst {};
+  if (::lstat(file.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode))
+    throw InputError(quoted(what, file) + ": is a symbolic link to nothing; name the file to write or fix the link");
+  return {file, false};
+}
+
+// The temporary's name for `target`: ".NAME" + suffix, NAME shortened so that the whole
+// stays within the file system's limit on a name (NAME_MAX, 255 bytes).
+std::string temporary_name(const std::string& name, const std::string& suffix, bool folder) {
+  constexpr std::size_t kNameMax = 255;
+  const std::size_t room = kNameMax - suffix.size() - (folder ? 0 : 1);
+  return (folder ? "" : ".") + (name.size() > room ? name.substr(0, room) : name) + suffix;
+}
+
 }  // namespace
 
 fs::path temporary_for(const fs::path& target, bool folder) {
   const std::string suffix = std::string(kTag) + host() + "." + std::to_string(::getpid());
-  if (folder) return fs::path(target.string() + suffix);
-  return folder_of(target) / ("." + target.filename().string() + suffix);
+  return folder_of(target) / temporary_name(target.filename().string(), suffix, folder);
 }
 
 int remove_stale_temporaries(const fs::path& target) {
@@ -143,17 +208,46 @@ static void probe_folder(const fs::path& target, const fs::path& folder, const s
 }
 
 void check_output_file(const std::string& file, const std::string& what) {
-  check_target_name(file, what);
-  const fs::path target(file);
-  const fs::path dir = folder_of(target);
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) {
-    fs::create_directories(dir, ec);
-    if (ec) throw InputError(quoted(what, file) + ": cannot create the folder " + dir.string() + ": " + ec.message());
-  } else if (!fs::is_directory(dir, ec)) {
-    throw InputError(quoted(what, file) + ": " + dir.string() + " is not a folder");
+  const Target t = resolve_target(file, what);
+  if (t.in_place) {
+    if (::access(t.path.c_str(), W_OK) != 0) {
+      const int err = errno;
+      throw InputError(quoted(what, file) + ": cannot write it: " + std::strerror(err));
+    }
+    return;
   }
-  probe_folder(target, dir, quoted(what, file));
+  const fs::path dir = folder_of(t.path);
+  // Folders still missing are created only when the file is written: nothing is made on
+  // the way to an error. The nearest one that exists must be a folder we can write in.
+  fs::path existing = dir;
+  std::error_code ec;
+  while (!fs::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) throw InputError(quoted(what, file) + ": " + existing.string() + " is not a folder");
+  if (existing == dir) return probe_folder(t.path, dir, quoted(what, file));
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    const int err = errno;
+    throw InputError(quoted(what, file) + ": cannot create the folder " + dir.string() + " in " + existing.string() + ": " +
+                     std::strerror(err));
+  }
+}
+
+bool written_in_place(const std::string& file) {
+  try {
+    return resolve_target(file, "--out").in_place;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+void check_not_an_input(const std::string& file, const std::vector<std::string>& inputs, const std::string& what) {
+  struct stat out {};
+  if (file.empty() || ::stat(file.c_str(), &out) != 0 || !S_ISREG(out.st_mode)) return;  // new, or written in place
+  for (const std::string& in : inputs) {
+    struct stat st {};
+    if (!in.empty() && ::stat(in.c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
+      throw InputError(quoted(what, file) + ": is the input " + in + "; writing it would destroy it (name another file)");
+  }
 }
 
 void check_output_folder(const std::string& dir_name, const std::string& what) {
@@ -168,18 +262,66 @@ void check_output_folder(const std::string& dir_name, const std::string& what) {
   probe_folder(dir, parent, quoted(what, dir_name));
 }
 
-void write_file_atomically(const std::string& file, const std::string& text) {
-  write_file_atomically_streamed(file, [&](const TextSink& put) { put(text); });
+void write_file_atomically(const std::string& file, const std::string& text, const std::string& what) {
+  write_file_atomically_streamed(file, [&](const TextSink& put) { put(text); }, what);
 }
 
-void write_file_atomically_streamed(const std::string& file, const std::function<void(const TextSink&)>& produce) {
-  check_target_name(file, "--out");
-  const fs::path target(file);
+namespace {
+
+// Writes what `produce` gives to `fd`, in blocks of kBlock bytes (fewer system calls; a
+// piece at least that large goes straight through); returns 0 or the errno of the first
+// failed write (later pieces are then dropped). What `produce` throws propagates.
+int write_produced(int fd, const std::function<void(const TextSink&)>& produce) {
+  constexpr std::size_t kBlock = 1u << 18;
+  int err = 0;
+  std::string block;
+  const auto flush = [&] {
+    if (!err && !block.empty()) err = write_all(fd, block);
+    block.clear();
+  };
+  produce([&](std::string_view piece) {
+    if (err) return;
+    if (block.size() + piece.size() > kBlock) flush();
+    if (piece.size() >= kBlock) {
+      err = write_all(fd, piece);
+    } else {
+      block.append(piece.data(), piece.size());
+    }
+  });
+  flush();
+  return err;
+}
+
+// A character device, FIFO or descriptor: opened (appending, so that a shell's `>>` is
+// kept) and written where it is. A failure after the first byte cannot be undone: WriteError.
+void write_in_place(const std::string& file, const std::function<void(const TextSink&)>& produce, const std::string& what) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) {
+    const int err = errno;
+    throw InputError(quoted(what, file) + ": cannot write it: " + std::strerror(err));
+  }
+  int err = 0;
+  try {
+    err = write_produced(fd, produce);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  if (::close(fd) != 0 && !err) err = errno;
+  if (err) throw WriteError(quoted(what, file) + ": writing failed: " + std::strerror(err));
+}
+
+}  // namespace
+
+void write_file_atomically_streamed(const std::string& file, const std::function<void(const TextSink&)>& produce,
+                                    const std::string& what) {
+  const Target t = resolve_target(file, what);
+  if (t.in_place) return write_in_place(file, produce, what);
+  const fs::path& target = t.path;
   const fs::path dir = folder_of(target);
   std::error_code ec;
   fs::create_directories(dir, ec);
   remove_stale_temporaries(target);
-  install_handlers();
   std::lock_guard<std::mutex> lock(g_write_mutex);
   const fs::path tmp = temporary_for(target);
   ::unlink(tmp.c_str());  // a leftover of this very pid (pid reuse)
@@ -191,31 +333,14 @@ void write_file_atomically_streamed(const std::string& file, const std::function
     throw InputError(file + ": cannot write the output file in " + dir.string() + ": " + std::strerror(err));
   }
   int err = 0;
-  // Pieces are gathered into blocks of kBlock bytes (fewer system calls); a piece at least
-  // that large goes straight through.
-  constexpr std::size_t kBlock = 1u << 18;
-  std::string block;
-  const auto flush = [&] {
-    if (!err && !block.empty()) err = write_all(fd, block);
-    block.clear();
-  };
   try {
-    produce([&](std::string_view piece) {
-      if (err) return;
-      if (block.size() + piece.size() > kBlock) flush();
-      if (piece.size() >= kBlock) {
-        err = write_all(fd, piece);
-      } else {
-        block.append(piece.data(), piece.size());
-      }
-    });
+    err = write_produced(fd, produce);
   } catch (...) {
     ::close(fd);
     ::unlink(tmp.c_str());
     untrack();
     throw;
   }
-  flush();
   if (!err && ::fsync(fd) != 0) err = errno;
   if (::close(fd) != 0 && !err) err = errno;
   if (!err && ::rename(tmp.c_str(), target.c_str()) != 0) err = errno;

@@ -1,6 +1,8 @@
 // The springopt command-line tool, run as a program (SPRINGOPT_CLI): help texts, the JSON
 // and CSV it writes, exit code 2 with a message naming file / JSON path / value / rule for
 // every kind of bad input and no output file left behind, and atomic writing of results.
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -492,6 +494,60 @@ TEST_F(Cli, EvaluatePartOfTheStockList) {
                   kZhang + ": /search/space/kind: --part X: the problem's space is not a stock list");
   expect_rejected("evaluate", q(p) + " --part X --design n=10,material=4,R=0.015,r=0.0015",
                   "--part and --design exclude each other: give one");
+}
+
+
+// Issue 30, item 2 (before: evaluate, map, optimise without --out and check exited 0 with
+// stdout a full device or closed, and the output was lost). The full device is made in
+// the test's folder (mknod, root only), never the machine's /dev/full.
+TEST_F(Cli, AFailedWriteToStdoutIsExitOneWithTheSystemsReason) {
+  const std::string stock = kProblems + "/example-stock.json";
+  const std::vector<std::string> commands = {
+      "evaluate " + q(kZhang), "map " + q(kZhang) + " --ny 4 --ntheta 4", "optimise " + q(stock) + " --quiet",
+      "check " + q(stock) + " --quiet --expect " + q("passes_checks n=10,material=1,R=0.015,r=0.00075,H0=0.105")};
+  const std::string err = path("err.txt");
+  for (const std::string& c : commands) {
+    const int closed = std::system((q(kCli) + " " + c + " >&- 2>" + q(err)).c_str());
+    EXPECT_EQ(WEXITSTATUS(closed), 1) << c;
+    EXPECT_NE(read_file(err).find(": error: writing stdout failed: Bad file descriptor"), std::string::npos) << c << "\n" << read_file(err);
+  }
+  const std::string full = path("full");
+  if (::mknod(full.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0) GTEST_SKIP() << "mknod needs root";
+  for (const std::string& c : commands) {
+    const int st = std::system((q(kCli) + " " + c + " >" + q(full) + " 2>" + q(err)).c_str());
+    EXPECT_EQ(WEXITSTATUS(st), 1) << c;
+    EXPECT_NE(read_file(err).find(": error: writing stdout failed: No space left on device"), std::string::npos) << c << "\n" << read_file(err);
+  }
+}
+
+// Issue 30, items 1 and 4: an --out or --junit that is a FIFO gets the text in place; an
+// output that is an input is refused before any work; check validates --out before it
+// writes --junit (before: J written, then exit 2).
+TEST_F(Cli, OutputsAreCheckedBeforeAnyWorkAndNeverReplaceAnInputOrASpecialFile) {
+  const std::string stock = kProblems + "/example-stock.json";
+  const std::string junit = path("j.xml");
+  const Outcome bad = run("check " + q(stock) + " --quiet --expect " + q("passes_checks n=10,material=1,R=0.015,r=0.00075,H0=0.105") +
+                          " --junit " + q(junit) + " --out " + q(path("")));
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_FALSE(fs::exists(junit)) << "--junit written although --out was refused";
+  const std::string prob = problem("p.json");
+  const std::string before = read_file(prob);
+  const Outcome self = run("evaluate " + q(prob) + " --out " + q(prob));
+  EXPECT_EQ(self.code, 2);
+  EXPECT_EQ(self.err, "springopt evaluate: error: --out \"" + prob + "\": is the input " + prob +
+                          "; writing it would destroy it (name another file)\n");
+  EXPECT_EQ(read_file(prob), before);
+  const std::string fifo = path("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string got = path("got.json");
+  const int st = std::system(("cat " + q(fifo) + " >" + q(got) + " & " + q(kCli) + " evaluate " + q(kZhang) + " --out " + q(fifo) +
+                              "; rc=$?; wait; exit $rc").c_str());
+  EXPECT_EQ(WEXITSTATUS(st), 0);
+  EXPECT_NE(read_file(got).find("\"A_w\""), std::string::npos);
+  struct stat fs_st {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &fs_st), 0);
+  EXPECT_TRUE(S_ISFIFO(fs_st.st_mode));
+  EXPECT_FALSE(fs::exists(fifo + ".run"));
 }
 
 }  // namespace

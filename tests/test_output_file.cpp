@@ -4,7 +4,10 @@
 // run), and the messages for --out naming a folder, nothing, or an unwritable place.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -110,7 +113,8 @@ TEST(OutputFile, MessagesNameTheProblemAndTheSystemsReason) {
   const std::string file = dir.write("plain", "x");
   EXPECT_THROW_MSG(check_output_file(file + "/r.json"), "--out \"" + file + "/r.json\": " + file + " is not a folder");
   EXPECT_NO_THROW(check_output_file(dir.path() + "/new/sub/r.json"));
-  EXPECT_TRUE(temporaries(dir.path() + "/new/sub").empty()) << "the probe is removed";
+  EXPECT_FALSE(fs::exists(dir.path() + "/new")) << "the check creates no folder (issue 30: nothing made before an error)";
+  EXPECT_TRUE(temporaries(dir.path()).empty()) << "the probe is removed";
 }
 
 // SIGTERM while the file is written: the handler removes the temporary, the process ends
@@ -125,6 +129,7 @@ TEST(OutputFile, SignalHandlerRemovesItsOwnTemporary) {
   for (int attempt = 0; attempt < 8 && caught == 0; ++attempt) {
     const pid_t child = ::fork();
     if (child == 0) {
+      remove_temporary_on_signals();  // the front end's choice: the library installs none
       write_file_atomically(target, std::string(128u << 20, 'x'));
       ::_exit(0);
     }
@@ -179,4 +184,109 @@ TEST(OutputFile, KillNineLoopKeepsThePreviousFileAndTheNextRunCleansUp) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_TRUE(temporaries(dir.path()).empty());
   EXPECT_GT(read_file(out).size(), 1000u);
+}
+
+// Issue 30, item 1 (before: a FIFO, a device node or a symlink given as --out was replaced
+// by a regular file; as root, `--out /dev/null` broke the device for every later process).
+// Special files are made in a temporary folder, never the machine's own /dev.
+
+// The library installs no signal handler of its own (issue 25: the front end's choice).
+TEST(OutputFile, TheLibraryInstallsNoSignalHandler) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    TempDir dir("nohandler");
+    write_file_atomically(dir.path() + "/r.json", "x");
+    struct sigaction now {};
+    ::sigaction(SIGTERM, nullptr, &now);
+    ::_exit(now.sa_handler == SIG_DFL ? 0 : 3);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "SIGTERM's handler changed by write_file_atomically";
+}
+
+TEST(OutputFile, AFifoIsWrittenInPlaceNotReplaced) {
+  TempDir dir("fifo");
+  const std::string fifo = dir.path() + "/pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string got;
+  std::thread reader([&] { got = read_file(fifo); });
+  check_output_file(fifo);
+  write_file_atomically(fifo, "through the pipe");
+  reader.join();
+  EXPECT_EQ(got, "through the pipe");
+  struct stat st {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode)) << "the FIFO was replaced";
+  EXPECT_TRUE(written_in_place(fifo));
+  EXPECT_TRUE(temporaries(dir.path()).empty());
+}
+
+// Device nodes need root (mknod); the test says so and passes vacuously otherwise.
+TEST(OutputFile, ACharacterDeviceIsWrittenInPlaceAndAFailedWriteIsReported) {
+  TempDir dir("dev");
+  const std::string null_dev = dir.path() + "/null", full_dev = dir.path() + "/full";
+  if (::mknod(null_dev.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0 ||
+      ::mknod(full_dev.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
+    GTEST_SKIP() << "mknod needs root";
+  check_output_file(null_dev);
+  write_file_atomically(null_dev, "gone");
+  struct stat st {};
+  ASSERT_EQ(::lstat(null_dev.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node was replaced by a regular file";
+  try {
+    write_file_atomically(full_dev, "x", "--junit");
+    ADD_FAILURE() << "a write to a full device succeeded";
+  } catch (const WriteError& e) {
+    EXPECT_EQ(std::string(e.what()), "--junit \"" + full_dev + "\": writing failed: No space left on device");
+  }
+  ASSERT_EQ(::lstat(full_dev.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_TRUE(temporaries(dir.path()).empty());
+}
+
+TEST(OutputFile, ASymlinkIsFollowedAndItsTargetReplacedAtomically) {
+  TempDir dir("link");
+  fs::create_directories(dir.path() + "/real");
+  const std::string target = dir.write("real/r.json", "old");
+  const std::string link = dir.path() + "/r.json";
+  fs::create_symlink("real/r.json", link);
+  check_output_file(link);
+  write_file_atomically(link, "new");
+  EXPECT_TRUE(fs::is_symlink(link)) << "the link was replaced";
+  EXPECT_EQ(read_file(target), "new");
+  EXPECT_TRUE(temporaries(dir.path()).empty());
+  EXPECT_TRUE(temporaries(dir.path() + "/real").empty());
+  fs::create_symlink("nowhere.json", dir.path() + "/dangling");
+  EXPECT_THROW_MSG(check_output_file(dir.path() + "/dangling"),
+                   "--out \"" + dir.path() + "/dangling\": is a symbolic link to nothing; name the file to write or fix the link");
+}
+
+TEST(OutputFile, AnOutputThatIsAnInputIsRefusedThroughLinksAndDotDot) {
+  TempDir dir("input");
+  const std::string in = dir.write("problem.json", "{}");
+  fs::create_directories(dir.path() + "/sub");
+  fs::create_symlink("problem.json", dir.path() + "/alias.json");
+  const std::string msg = "is the input " + in + "; writing it would destroy it (name another file)";
+  EXPECT_THROW_MSG(check_not_an_input(in, {in}), "--out \"" + in + "\": " + msg);
+  const std::string dotdot = dir.path() + "/sub/../problem.json";
+  EXPECT_THROW_MSG(check_not_an_input(dotdot, {in}, "--junit"), "--junit \"" + dotdot + "\": " + msg);
+  EXPECT_THROW_MSG(check_not_an_input(dir.path() + "/alias.json", {in}), "--out \"" + dir.path() + "/alias.json\": " + msg);
+  EXPECT_NO_THROW(check_not_an_input(dir.path() + "/new.json", {in}));
+  EXPECT_NO_THROW(check_not_an_input(dir.write("other.json", "{}"), {in}));
+  EXPECT_EQ(read_file(in), "{}");
+}
+
+// Issue 30 item 10 (before: a legal name of 230-255 bytes was refused: the temporary's
+// name went past the 255-byte limit).
+TEST(OutputFile, ALongLegalNameIsWritten) {
+  TempDir dir("long");
+  for (std::size_t n : {200u, 230u, 250u, 255u}) {
+    const std::string f = dir.path() + "/" + std::string(n - 5, 'a') + ".json";
+    EXPECT_NO_THROW(check_output_file(f)) << n;
+    EXPECT_NO_THROW(write_file_atomically(f, "ok")) << n;
+    EXPECT_EQ(read_file(f), "ok") << n;
+    EXPECT_LE(temporary_for(f).filename().string().size(), 255u);
+  }
+  EXPECT_TRUE(temporaries(dir.path()).empty());
 }

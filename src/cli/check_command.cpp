@@ -7,6 +7,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "output.hpp"
 #include "progress.hpp"
 #include "springopt/io/documents.hpp"
 #include "springopt/output_file.hpp"
@@ -32,11 +33,18 @@ int run_check(int argc, char** argv) {
   if (a.positional.size() != 1)
     throw InputError("expected exactly one PROBLEM.json or RESULTS.json argument (see springopt check --help)");
   const std::string file = a.positional[0];
+  // Every output is checked before any work: nothing is written on exit 2 (docs/CI.md).
+  if (auto j = a.value("junit")) check_output_file(*j, "--junit");
+  if (auto o = a.value("out")) check_output_file(*o);
   CheckSubject sub = load_check_subject(file, !a.flag("no-file-expectations"), a.value("out").has_value());
   RebuiltRun& run = sub.run;
   std::vector<Expectation> ex = std::move(sub.expectations);
   for (std::size_t i = 0; i < texts.size(); ++i) ex.push_back(parse_expectation_text(texts[i], run.problem, static_cast<int>(i + 1)));
   if (ex.empty()) throw InputError(file + ": nothing to check: no /expect block and no --expect");
+  std::vector<std::string> inputs = input_files(run.problem, &run.spec);
+  inputs.push_back(file);
+  if (auto j = a.value("junit")) check_not_an_input(*j, inputs, "--junit");
+  if (auto o = a.value("out")) check_not_an_input(*o, inputs);
 
   std::optional<Results> ran;  // the study run here (a problem file), written with --out
   RunOptions ro;
@@ -49,12 +57,12 @@ int run_check(int argc, char** argv) {
   const std::vector<Verdict> v = check_expectations(ex, run.spec, out);
   std::size_t failing = 0;
   const std::string text = check_report(v, &failing);
-  if (auto j = a.value("junit")) write_file_atomically(*j, junit_xml(v, run.problem.name));
+  if (auto j = a.value("junit")) write_file_atomically(*j, junit_xml(v, run.problem.name), "--junit");
   if (auto o = a.value("out")) {  // as optimise writes it: streamed, with its run record
     const ResultsSha256 sha = write_results_file(*ran, *o);
-    write_file_atomically(run_record_file(*o), optimise_run_record_text(out, ro, sha));
+    if (!written_in_place(*o)) write_file_atomically(run_record_file(*o), optimise_run_record_text(out, ro, sha));
   }
-  std::fwrite(text.data(), 1, text.size(), stdout);
+  put_stdout(text);
   return failing ? 1 : 0;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "args.hpp"
+#include "output.hpp"
 #include "progress.hpp"
 #include "springopt/evaluate.hpp"
 #include "springopt/io/documents.hpp"
@@ -34,7 +35,7 @@ void emit(const Args& a, const std::string& text) {
   if (auto out = a.value("out")) {
     write_file_atomically(*out, text);
   } else {
-    std::fwrite(text.data(), 1, text.size(), stdout);
+    put_stdout(text);
   }
 }
 
@@ -55,10 +56,12 @@ struct Subject {
   Problem problem;
   Design design;
   std::string where;  // names the design's source in messages
+  std::vector<std::string> inputs;  // the files read, that no output may name
 };
 
 Subject subject_arg(const Args& a, const char* cmd) {
-  Subject s{problem_arg(a, cmd), {}, ""};
+  Subject s{problem_arg(a, cmd), {}, "", {}};
+  s.inputs = input_files(s.problem);
   if (auto d = a.value("design")) {
     s.design = parse_design(*d, s.problem.materials);
     s.where = "--design";
@@ -75,11 +78,12 @@ Subject subject_arg(const Args& a, const char* cmd) {
 Subject part_arg(const Args& a, const char* cmd) {
   if (a.value("design")) throw InputError("--part and --design exclude each other: give one");
   LoadedStudy loaded = study_arg(a, cmd);
-  Subject s{std::move(loaded.problem), {}, ""};
+  Subject s{std::move(loaded.problem), {}, "", {}};
   const std::string id = *a.value("part");
   if (!loaded.study)
     throw InputError(s.problem.file + ": /search: value (missing): --part needs a stock list in /search/space");
   const SearchSpec& spec = *loaded.study;
+  s.inputs = input_files(s.problem, &spec);
   if (spec.kind != SpaceKind::stock)
     throw InputError(s.problem.file + ": /search/space/kind: --part " + id + ": the problem's space is not a stock list");
   for (const StockItem& it : spec.stock)
@@ -105,6 +109,7 @@ DesignArgs design_args(int argc, char** argv, const char* cmd, std::set<std::str
   options.insert({"design", "out"});
   Args a = checked_out(parse_args(argc, argv, 2, options, {}));
   Subject sub = a.value("part") ? part_arg(a, cmd) : subject_arg(a, cmd);
+  if (auto out = a.value("out")) check_not_an_input(*out, sub.inputs);
   return {std::move(a), std::move(sub)};
 }
 
@@ -162,6 +167,7 @@ int run_optimise(int argc, char** argv) {
   const Problem& p = loaded.problem;
   if (!loaded.study) throw InputError(p.file + ": /search: value (missing): optimise needs a search section");
   const SearchSpec spec = *loaded.study;
+  if (auto out = a.value("out")) check_not_an_input(*out, input_files(p, &spec));
   RunOptions ro;
   ro.threads = a.integer("threads", 1, 1024).value_or(0);
   ro.progress = stderr_progress(a.flag("quiet"));
@@ -184,10 +190,11 @@ int run_optimise(int argc, char** argv) {
   const Results r = run_study(p, spec, ro);
   if (auto file = a.value("out")) {  // threads and timings go beside the result (io/run_record.hpp)
     const ResultsSha256 text = write_results_file(r, *file);  // streamed: the text is never held whole
-    write_file_atomically(run_record_file(*file), optimise_run_record_text(r.outcome, ro, text));
-    std::fputs(summary(r, r.outcome.wall_s).c_str(), stdout);
+    if (!written_in_place(*file)) write_file_atomically(run_record_file(*file), optimise_run_record_text(r.outcome, ro, text));
+    put_stdout(summary(r, r.outcome.wall_s));
   } else {
-    write_results(r, [](std::string_view piece) { std::fwrite(piece.data(), 1, piece.size(), stdout); });
+    write_results(r, [](std::string_view piece) { put_stdout(piece, false); });
+    finish_stdout();
   }
   return 0;
 }
@@ -198,6 +205,7 @@ int run_merge(int argc, char** argv) {
   const Args a = checked_out(parse_args(argc, argv, 2, {"out"}, {}));
   if (a.positional.empty()) throw InputError("merge needs the partial result files (see springopt merge --help)");
   if (!a.value("out")) throw InputError("merge needs --out RESULTS.json");
+  check_not_an_input(*a.value("out"), a.positional);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Results> parts;
   ResultsReadOptions ro;
@@ -206,8 +214,9 @@ int run_merge(int argc, char** argv) {
   const Results r = merge(std::move(parts));
   const ResultsSha256 text = write_results_file(r, *a.value("out"));  // streamed
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_file_atomically(run_record_file(*a.value("out")), merge_run_record_text(a.positional, wall, text));
-  std::fputs(summary(r, wall).c_str(), stdout);
+  if (!written_in_place(*a.value("out")))
+    write_file_atomically(run_record_file(*a.value("out")), merge_run_record_text(a.positional, wall, text));
+  put_stdout(summary(r, wall));
   return 0;
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "commands.hpp"
+#include "output.hpp"
+#include "springopt/output_file.hpp"
 #include "springopt/types.hpp"
 
 namespace {
@@ -30,14 +32,22 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::string cmd = argv[1];
+  springopt::remove_temporary_on_signals();  // the front end's choice (output_file.hpp)
   try {
     for (const Command& c : commands())
-      if (cmd == c.name) return wants_help(argc, argv) ? (std::fputs(c.help, stdout), 0) : c.run(argc, argv);
+      if (cmd == c.name) {
+        const int code = wants_help(argc, argv) ? (put_stdout(c.help), 0) : c.run(argc, argv);
+        finish_stdout();  // a lost stdout is an error, never exit 0 (issue 30)
+        return code;
+      }
     throw springopt::InputError("unknown command \"" + cmd +
                                 "\" (commands: evaluate, pose, map, optimise, report, merge, check; see springopt --help)");
   } catch (const springopt::InputError& e) {
     std::fprintf(stderr, "springopt %s: error: %s\n", cmd.c_str(), e.what());
     return 2;
+  } catch (const springopt::WriteError& e) {
+    std::fprintf(stderr, "springopt %s: error: %s\n", cmd.c_str(), e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "springopt %s: internal error: %s\n", cmd.c_str(), e.what());
     return 1;
