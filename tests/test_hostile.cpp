@@ -1,12 +1,12 @@
 // The hostile-input table (issue 15): tests/hostile/cases.tsv lists malformed and absurd
 // inputs to every subcommand (problem JSON, stock CSV, --design, --shard, --threads,
 // results files for merge and report) and the valid inputs beside them. Each case is run
-// as a separate process with a 10 s limit and must end as the table says:
+// as a separate process with a CPU-time limit of 60 s (RLIMIT_CPU) and must end as the table says:
 //   exit 0: valid input; any JSON or CSV written holds no NaN or Inf (a report's gnuplot
 //           .dat files write NaN for "undefined" on purpose: gnuplot skips it);
 //   exit 2: one line "springopt CMD: error: MESSAGE" naming what the table lists (file,
 //           JSON path or CSV row, value, rule), no output file and no temporary left;
-// never a crash (signal), a hang (over 10 s) or an "internal error" (exit 1).
+// never a crash (signal), a hang (over 60 s of CPU) or an "internal error" (exit 1).
 //
 // The table's format is described in tests/hostile/README.md. Environment:
 //   SPRINGOPT_HOSTILE_CLI=PATH      run another springopt binary (e.g. an older build);
@@ -20,7 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -38,6 +38,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::string kSource = SPRINGOPT_SOURCE_DIR;
+// The slowest case (csv-100k-rows-error-last) takes about 1.3 s of CPU in Release and about
+// 5 s under the sanitizers (measured, docs/TESTING.md): 60 s is over 10 times either.
+constexpr int kCpuLimitS = 60;
+constexpr int kWallGuardS = 600;
 const std::string kTable = kSource + "/tests/hostile/cases.tsv";
 
 std::string cli() {
@@ -175,15 +179,18 @@ class Sweep {
     replace_all(&cmd, "{PROBLEMS}", q(kSource + "/problems"));
     replace_all(&cmd, "{BASE}", q((root_ / "base").string()));
     const fs::path so = root_ / "stdout", se = root_ / "stderr";
-    const auto t0 = std::chrono::steady_clock::now();
-    const int status = std::system(("timeout -s KILL 10 " + q(cli()) + " " + cmd + " >" + q(so.string()) + " 2>" +
-                                    q(se.string()) + " </dev/null").c_str());
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // A hang is judged by CPU time (RLIMIT_CPU: the kernel sends SIGXCPU, then SIGKILL), not
+    // by the wall clock, which a loaded machine stretches; the wall-clock guard only stops a
+    // process blocked without using CPU (issue 30, item 11).
+    const int status = std::system(("ulimit -t " + std::to_string(kCpuLimitS) + "; exec timeout -s KILL " +
+                                    std::to_string(kWallGuardS) + " " + q(cli()) + " " + cmd + " >" + q(so.string()) +
+                                    " 2>" + q(se.string()) + " </dev/null").c_str());
     const std::string err = read_file(se), outtext = read_file(so);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     std::string files;
     for (const auto& e : fs::recursive_directory_iterator(out_dir)) files += " " + e.path().filename().string();
-    if (code == 137 || code == 124 || wall >= 10.0) return "hang (killed after 10 s)";
+    if (code == 128 + SIGXCPU || code == 137 || code == 124)
+      return "hang (over " + std::to_string(kCpuLimitS) + " s of CPU or " + std::to_string(kWallGuardS) + " s blocked)";
     if (code > 128 || code < 0) return "crash (exit " + std::to_string(code) + "): " + first_line(err);
     if (code == 1) return "internal error (exit 1): " + first_line(err);
     if (c.expect == "0") {

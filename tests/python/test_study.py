@@ -58,14 +58,16 @@ def test_check_is_the_clis_check(springopt, stock_study, tmp_path):
 
 @pytest.mark.slow
 def test_a_study_is_interrupted_by_ctrl_c(springopt):
-    # The full product (1764 designs) takes about a minute on 2 cores; SIGINT after 0.5 s must
-    # stop it within a few evaluations. The bound (5 s) is ten times a loaded evaluation
-    # (docs/PERFORMANCE.md: ~0.06 s idle); a hook that is not polled would take the whole run.
+    # The full product (1764 designs) takes about a minute on 2 cores (about 2 CPU-minutes);
+    # SIGINT after 0.5 s must stop it within a few evaluations. The bound is CPU time, which
+    # the machine's load does not stretch (issue 30): 10 s of CPU is over 10 times a few
+    # evaluations of both workers (docs/PERFORMANCE.md: ~0.06 s each) and a tenth of the
+    # whole run, which a hook that is not polled would take.
     p = springopt.load_problem(FULL)
     fired = {}
 
     def interrupt(signum, frame):
-        fired["at"] = time.monotonic()
+        fired["at"] = time.process_time()
         raise KeyboardInterrupt
 
     old = signal.signal(signal.SIGALRM, interrupt)
@@ -73,11 +75,11 @@ def test_a_study_is_interrupted_by_ctrl_c(springopt):
         signal.setitimer(signal.ITIMER_REAL, 0.5)
         with pytest.raises(KeyboardInterrupt):
             springopt.run_study(p, threads=2)
-        stopped = time.monotonic()
+        stopped = time.process_time()
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
-    assert "at" in fired and stopped - fired["at"] < 5.0
+    assert "at" in fired and stopped - fired["at"] < 10.0
     assert springopt.evaluate(p, PAPER_DESIGN).A_w > 0  # the module is usable afterwards
 
 
@@ -86,12 +88,13 @@ def test_sigint_raises_keyboard_interrupt(springopt):
     # Ctrl-C itself: SIGINT with Python's default handler (KeyboardInterrupt).
     import threading
     p = springopt.load_problem(FULL)
+    # The bound is CPU time, as above (the whole run takes about 120 s of CPU).
     t = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     t.start()
-    t0 = time.monotonic()
+    t0 = time.process_time()
     with pytest.raises(KeyboardInterrupt):
         springopt.run_study(p, threads=2)
-    assert time.monotonic() - t0 < 5.5
+    assert time.process_time() - t0 < 12.0
     t.join()
 
 
