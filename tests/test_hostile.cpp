@@ -237,6 +237,8 @@ class Sweep {
     bool have_base = false;
     json doc;
     std::vector<std::pair<std::string, std::string>> raw;  // placeholder → text
+    json tolerances;                                         // the catalogue of `tolerances`, changed
+    std::vector<std::pair<std::string, std::string>> tolerance_raw;
     std::string append;
     long sparse = -1;
     for (const std::string& op : split(c.input, " ;; ")) {
@@ -253,9 +255,21 @@ class Sweep {
         return file.string();
       } else if (verb == "sparse") {  // a file of that many bytes (a hole), for the size limit
         sparse = std::stol(arg);
-      } else if (verb == "set" || verb == "del" || verb == "csv" || verb == "materials" || verb == "tensile") {
+      } else if (verb == "set" || verb == "del" || verb == "csv" || verb == "materials" || verb == "tensile" ||
+                 verb == "tolerances") {
         if (doc.is_null()) doc = json::parse(base_text);
-        if (verb == "del") {
+        if (verb == "tolerances") {  // the shipped catalogue with PTR set to TEXT, beside the problem
+          const auto sp2 = arg.find(' ');
+          if (tolerances.is_null()) tolerances = json::parse(read_file(kSource + "/catalogs/tolerances-en15800.json"));
+          const std::string mark = "@@tolerance" + std::to_string(tolerance_raw.size()) + "@@";
+          tolerances[json::json_pointer(arg.substr(0, sp2))] = mark;
+          tolerance_raw.push_back({"\"" + mark + "\"", expand(arg.substr(sp2 + 1))});
+          std::string text = tolerances.dump(1);  // every change so far (the verb may repeat)
+          for (const auto& [m, value] : tolerance_raw) replace_all(&text, m, value);
+          const fs::path f = work / (c.id + "-tolerances.json");
+          write_file(f, text);
+          doc["tolerances"] = json{{"catalog", f.filename().string()}};
+        } else if (verb == "del") {
           const json::json_pointer ptr(arg);
           doc[ptr.parent_pointer()].erase(ptr.back());
         } else if (verb == "csv") {
