@@ -48,6 +48,15 @@ void require_figure(const std::string& name, const std::string& where) {
   throw InputError(where + ": value \"" + name + "\": unknown figure (figures: " + list + ")");
 }
 
+// A criterion of an expectation's own selection rule, found in `where` at `path`: a known
+// figure, and the rules the problem's own criteria meet (search_parse.cpp).
+void check_criterion(const Criterion& c, const nlohmann::json& j, const Problem& p, const std::string& where,
+                     const std::string& path) {
+  require_figure(c.figure, where + ": " + path + "/figure");
+  check_figure_in_problem(c.figure, p.tolerances.has_value(), where, path + "/figure");
+  if (j.contains("tie")) check_tie_in_problem(c.tie, c.figure, p.tolerances.has_value(), j.at("tie"), where, path + "/tie");
+}
+
 std::vector<std::string> check_list(const nlohmann::json& v, const std::string& where) {
   std::vector<std::string> out;
   if (v.is_string()) {
@@ -111,6 +120,8 @@ std::vector<Expectation> parse_expectations(const nlohmann::json& array, const P
           e.design.design = parse_design_object(dj, p);
         }
       }
+      if (e.kind == Kind::all_tie)
+        o.fail("design", "has no use for kind \"all_tie\" (it compares every admissible design of the stage)");
     } else if (e.kind != Kind::all_tie && e.kind != Kind::figure_range) {
       o.fail("design", "required for kind \"" + kind + "\" (a design object, \"selected\" or \"reference\")");
     }
@@ -133,18 +144,21 @@ std::vector<Expectation> parse_expectations(const nlohmann::json& array, const P
       if (e.kind == Kind::passes_checks || e.kind == Kind::figure_range) o.fail("selection", "has no use for this kind");
       e.selection = parse_selection(o.at("selection"), where, o.path_of("selection"));
       for (std::size_t c = 0; c < e.selection->criteria.size(); ++c)
-        require_figure(e.selection->criteria[c].figure, where + ": " + o.path_of("selection") + "/criteria/" + std::to_string(c) + "/figure");
+        check_criterion(e.selection->criteria[c], o.at("selection").at("criteria")[c], p, where,
+                        o.path_of("selection") + "/criteria/" + std::to_string(c));
     }
     const bool needs_figure = e.kind == Kind::within_margin || e.kind == Kind::all_tie || e.kind == Kind::figure_range;
     if (needs_figure) {
       e.figure = o.string("figure");
       require_figure(e.figure, where + ": " + o.path_of("figure"));
+      check_figure_in_problem(e.figure, p.tolerances.has_value(), where, o.path_of("figure"));
     } else if (o.has("figure")) {
       o.fail("figure", "has no use for this kind");
     }
     const bool needs_tie = e.kind == Kind::within_margin || e.kind == Kind::all_tie;
     if (needs_tie) {
       e.tie = parse_tie_rule(o.at("tie"), where, o.path_of("tie"));
+      check_tie_in_problem(e.tie, e.figure, p.tolerances.has_value(), o.at("tie"), where, o.path_of("tie"));
       e.maximise = o.choice("sense", {"max", "min"}, "max") == "max";
       e.sense_given = o.has("sense");
     } else {
@@ -211,7 +225,7 @@ Expectation parse_expectation_text(const std::string& text, const Problem& p, in
     if (at < w.size()) {
       char* end = nullptr;
       const double v = std::strtod(w[at].c_str(), &end);
-      if (*end != '\0') fail("\"" + w[at] + "\" is not a number");
+      if (*end != '\0' || !std::isfinite(v)) fail("\"" + w[at] + "\" is not a finite number");
       j["tie"]["value"] = v;
       ++at;
     }

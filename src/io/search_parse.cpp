@@ -205,6 +205,7 @@ SearchSpec parse_study(const nlohmann::json& doc, const Problem& p) {
       o.allow_only({"figure", "op", "value", "check"});
       c.figure = o.string("figure");
       check_figure(o, "figure", c.figure);
+      check_figure_in_problem(c.figure, p.tolerances.has_value(), where, o.path_of("figure"));  // issue 30 item 8
       const std::string op = o.choice("op", {">=", "<="}, "");
       if (op.empty()) o.fail("op", "required: \">=\" or \"<=\"");
       c.at_least = op == ">=";

@@ -1,6 +1,7 @@
 // The selection rule's JSON form: parse_selection, parse_tie_rule and to_json(SelectionRule).
 #include "springopt/io/selection.hpp"
 
+#include "springopt/figures.hpp"
 #include "springopt/io/enums.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
@@ -77,6 +78,27 @@ json to_json(const SelectionRule& rule) {
     criteria.push_back({{"figure", c.figure}, {"sense", c.maximise ? "max" : "min"}, {"tie", tie}});
   }
   return {{"rule", "lexicographic"}, {"criteria", criteria}};
+}
+
+void check_figure_in_problem(const std::string& figure, bool has_tolerances, const std::string& where,
+                             const std::string& path) {
+  const auto ends = [&](const char* tail) {
+    const std::string t(tail);
+    return figure.size() > t.size() && figure.compare(figure.size() - t.size(), t.size(), t) == 0;
+  };
+  if (!has_tolerances && (ends("_tol_lo") || ends("_tol_hi")))
+    throw InputError(input_error_message(where, path, json(figure),
+                                         "a tolerance figure needs the problem's /tolerances block (docs/TOLERANCES.md); "
+                                         "without it the figure is undefined for every design"));
+}
+
+void check_tie_in_problem(const TieRule& tie, const std::string& figure, bool has_tolerances, const json& tie_json,
+                          const std::string& where, const std::string& path) {
+  const JsonObject t(tie_json, where, path);
+  if (tie.kind == Kind::tolerance && !has_tolerances)
+    t.fail("kind", "a \"tolerance\" tie needs the problem's /tolerances block (docs/TOLERANCES.md)");
+  if (tie.kind == Kind::error_estimate && !figure_has_error(figure))
+    t.fail("kind", "\"error_estimate\" needs a figure with an error estimate; " + figure + " has none (docs/FIGURES.md)");
 }
 
 }  // namespace springopt

@@ -25,6 +25,20 @@ SelectionRule parse_selection(const nlohmann::json& j, const std::string& where,
 /// JSON path `path`. Throws InputError.
 TieRule parse_tie_rule(const nlohmann::json& j, const std::string& where, const std::string& path);
 
+/// The rules the docs set for a figure in a problem (docs/TOLERANCES.md): the tolerance
+/// figures (A_w_tol_lo, A_w_tol_hi, A_xy_tol_*, min_fJ_tol_*) need the problem's
+/// /tolerances block (without it they are NaN for every design). `figure` is found in
+/// `where` at `path`. Throws InputError "WHERE: PATH: value "FIGURE": RULE".
+void check_figure_in_problem(const std::string& figure, bool has_tolerances, const std::string& where,
+                             const std::string& path);
+
+/// The rules the docs set for a tie on `figure` (docs/SELECTION.md): "error_estimate" needs
+/// a figure with an error estimate (docs/FIGURES.md); "tolerance" needs /tolerances.
+/// `tie_json` is the tie object found in `where` at `path`. Throws InputError naming
+/// PATH/kind.
+void check_tie_in_problem(const TieRule& tie, const std::string& figure, bool has_tolerances,
+                          const nlohmann::json& tie_json, const std::string& where, const std::string& path);
+
 /// The JSON form of `rule`; parse_selection(to_json(rule), ...) gives `rule` back.
 nlohmann::json to_json(const SelectionRule& rule);
 
