@@ -20,11 +20,12 @@ std::string range_rule(double v, double lo, double hi, const char* unit, const c
   return "must be in [" + g(lo) + ", " + g(hi) + "]" + (*unit ? std::string(" ") + unit : "") + " (" + reason + ")";
 }
 
+std::string coils_rule(double n) {
+  return range_rule(n, kCoilsMin, kCoilsMax, "active coils", "EN 15800: L0 <= 630 mm holds at most 9000 coils of its thinnest wire");
+}
+
 Violation spring_violation(double n, double R, double r, double H0) {
-  if (auto rule = range_rule(n, kCoilsMin, kCoilsMax, "active coils",
-                             "EN 15800: L0 <= 630 mm holds at most 9000 coils of its thinnest wire");
-      !rule.empty())
-    return {"n", rule};
+  if (auto rule = coils_rule(n); !rule.empty()) return {"n", rule};
   if (auto rule = range_rule(r, kWireRadiusMin, kWireRadiusMax, "m", kSpringReason); !rule.empty()) return {"r", rule};
   if (auto rule = range_rule(R, kCoilRadiusMin, kCoilRadiusMax, "m", kSpringReason); !rule.empty()) return {"R", rule};
   if (!(H0 > 0.0 && H0 <= kFreeHeightMax))

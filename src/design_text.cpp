@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "springopt/problem.hpp"
@@ -30,90 +31,95 @@ const Key kLengthKeys[] = {
     {"H0", Dimension::free_length, false},  {"L0", Dimension::free_length, false},
 };
 
-}  // namespace
-
-Design parse_design(const std::string& text, const std::vector<Material>& materials) {
-  const std::string where = "--design \"" + text + "\"";
-  const auto fail = [&](const std::string& item, const std::string& rule) -> void {
-    throw InputError(where + ": " + item + ": " + rule);
-  };
-  const std::string usage = "expected n=COILS,material=ID,R=METRES,r=METRES[,H0=METRES][,part=ID]";
-  const std::string allowed = "allowed: n, material, R, r, H0, part; with units: D, OD, ID, d, L0";
-  if (trim(text).empty()) throw InputError(where + ": empty design: " + usage);
+// What a design text gives, key by key, as its items are read.
+struct Items {
   Design d;
   std::map<std::string, std::string> items;  // key → the item as written
   std::map<std::string, double> metres;
   std::vector<std::string> seen;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    std::size_t comma = text.find(',', start);
-    if (comma == std::string::npos) comma = text.size();
-    const std::string item = trim(text.substr(start, comma - start));
-    start = comma + 1;
-    const auto eq = item.find('=');
-    if (eq == std::string::npos) fail(item.empty() ? "(empty item)" : item, usage);
-    const std::string key = trim(item.substr(0, eq));
-    const std::string value = trim(item.substr(eq + 1));
-    const Key* length = nullptr;
-    for (const Key& k : kLengthKeys)
-      if (key == k.name) length = &k;
-    if (key != "n" && key != "material" && key != "part" && !length)
-      fail(item, "unknown key \"" + key + "\" (" + allowed + ")");
-    for (const auto& s : seen)
-      if (s == key) fail(item, "duplicate key \"" + key + "\" (each key at most once)");
-    seen.push_back(key);
-    items[key] = item;
-    if (value.empty()) fail(item, "value is empty");
-    const char* first = value.data();
-    const char* last = value.data() + value.size();
-    if (key == "part") {
-      d.part = value;
-    } else if (key == "n") {
-      double v = 0.0;
-      const auto res = std::from_chars(first, last, v);
-      if (res.ec != std::errc() || res.ptr != last || !std::isfinite(v)) fail(item, "value must be a number");
-      d.n = v;
-    } else if (key == "material") {
-      int v = 0;
-      const auto res = std::from_chars(first, last, v);
-      if (res.ec == std::errc() && res.ptr == last) {
-        d.material = v;
-      } else if (const Material* m = materials.empty() ? nullptr : find_material(materials, value)) {
-        d.material = m->id;
-      } else {
-        const bool digits = value.find_first_not_of("+-0123456789") == std::string::npos;
-        fail(item, materials.empty() || digits
-                       ? "value must be an integer"
-                       : "value must be a material id, or a name or alias of the problem's materials");
-      }
-    } else {
-      double v = 0.0;
-      const auto res = std::from_chars(first, last, v);
-      if (res.ec != std::errc() || !std::isfinite(v)) fail(item, "value must be a number");
-      const std::string unit = trim(std::string(res.ptr, last));
-      if (!unit.empty() && !std::isalpha(static_cast<unsigned char>(unit[0])) && unit[0] != '"')
-        fail(item, "value must be a number");
-      double factor = 1.0;
-      if (!unit.empty()) {
-        const auto f = unit_factor(UnitKind::length, unit);
-        if (!f) fail(item, "unknown unit \"" + unit + "\" (lengths: " + unit_names(UnitKind::length) + "; none = m)");
-        factor = *f;
-      }
-      const double m = to_si(v, factor);
-      if (v > 0.0) {
-        const std::string rule = implausible(length->dim, m, v, unit.empty() ? "m" : unit, length->radius);
-        if (!rule.empty()) fail(item, rule);
-      }
-      metres[key] = m;
-    }
+};
+
+// Throws InputError "WHERE: ITEM: RULE".
+using Fail = std::function<void(const std::string& item, const std::string& rule)>;
+
+const char* const kUsage = "expected n=COILS,material=ID,R=METRES,r=METRES[,H0=METRES][,part=ID]";
+const char* const kAllowed = "allowed: n, material, R, r, H0, part; with units: D, OD, ID, d, L0";
+
+// A length item's value in metres (a number, then an optional unit; implausible lengths
+// refused with the likely unit slip).
+double length_value(const std::string& item, const std::string& value, const Key& length, const Fail& fail) {
+  const char* first = value.data();
+  const char* last = value.data() + value.size();
+  double v = 0.0;
+  const auto res = std::from_chars(first, last, v);
+  if (res.ec != std::errc() || !std::isfinite(v)) fail(item, "value must be a number");
+  const std::string unit = trim(std::string(res.ptr, last));
+  if (!unit.empty() && !std::isalpha(static_cast<unsigned char>(unit[0])) && unit[0] != '"') fail(item, "value must be a number");
+  double factor = 1.0;
+  if (!unit.empty()) {
+    const auto f = unit_factor(UnitKind::length, unit);
+    if (!f) fail(item, "unknown unit \"" + unit + "\" (lengths: " + unit_names(UnitKind::length) + "; none = m)");
+    factor = *f;
   }
-  const auto has = [&](const char* k) { return metres.count(k) > 0; };
+  const double m = to_si(v, factor);
+  if (v > 0.0) {
+    const std::string rule = implausible(length.dim, m, v, unit.empty() ? "m" : unit, length.radius);
+    if (!rule.empty()) fail(item, rule);
+  }
+  return m;
+}
+
+// Reads one "KEY=VALUE" item into `out`.
+void read_item(const std::string& item, const std::vector<Material>& materials, const Fail& fail, Items* out) {
+  const auto eq = item.find('=');
+  if (eq == std::string::npos) fail(item.empty() ? "(empty item)" : item, kUsage);
+  const std::string key = trim(item.substr(0, eq));
+  const std::string value = trim(item.substr(eq + 1));
+  const Key* length = nullptr;
+  for (const Key& k : kLengthKeys)
+    if (key == k.name) length = &k;
+  if (key != "n" && key != "material" && key != "part" && !length) fail(item, "unknown key \"" + key + "\" (" + kAllowed + ")");
+  for (const auto& s : out->seen)
+    if (s == key) fail(item, "duplicate key \"" + key + "\" (each key at most once)");
+  out->seen.push_back(key);
+  out->items[key] = item;
+  if (value.empty()) fail(item, "value is empty");
+  const char* first = value.data();
+  const char* last = value.data() + value.size();
+  if (key == "part") {
+    out->d.part = value;
+  } else if (key == "n") {
+    double v = 0.0;
+    const auto res = std::from_chars(first, last, v);
+    if (res.ec != std::errc() || res.ptr != last || !std::isfinite(v)) fail(item, "value must be a number");
+    out->d.n = v;
+  } else if (key == "material") {
+    int v = 0;
+    const auto res = std::from_chars(first, last, v);
+    if (res.ec == std::errc() && res.ptr == last) {
+      out->d.material = v;
+    } else if (const Material* m = materials.empty() ? nullptr : find_material(materials, value)) {
+      out->d.material = m->id;
+    } else {
+      const bool digits = value.find_first_not_of("+-0123456789") == std::string::npos;
+      fail(item, materials.empty() || digits ? "value must be an integer"
+                                             : "value must be a material id, or a name or alias of the problem's materials");
+    }
+  } else {
+    out->metres[key] = length_value(item, value, *length, fail);
+  }
+}
+
+// The design from its items: the required keys, each size given once, diameters turned
+// into the model's radii.
+Design assemble(Items& in, const Fail& fail) {
+  const auto has = [&](const char* k) { return in.metres.count(k) > 0; };
   const auto one_of = [&](std::initializer_list<const char*> keys, const char* what, bool required) {
     std::string found, list;
     for (const char* k : keys) {
       list += (list.empty() ? "" : ", ") + std::string(k);
       if (!has(k)) continue;
-      if (!found.empty()) fail(items[k], std::string("give the ") + what + " once (one of " + list + "), not as " + found + " and " + k);
+      if (!found.empty()) fail(in.items[k], std::string("give the ") + what + " once (one of " + list + "), not as " + found + " and " + k);
       found = k;
     }
     if (found.empty() && required) fail(keys.begin()[0], "required key is missing (required: n, material, R, r)");
@@ -121,12 +127,14 @@ Design parse_design(const std::string& text, const std::vector<Material>& materi
   };
   for (const char* k : {"n", "material"}) {
     bool found = false;
-    for (const auto& s : seen) found = found || s == k;
+    for (const auto& s : in.seen) found = found || s == k;
     if (!found) fail(k, "required key is missing (required: n, material, R, r)");
   }
   const std::string coil = one_of({"R", "D", "OD", "ID"}, "coil size", true);
   const std::string wire = one_of({"r", "d"}, "wire size", true);
   const std::string free = one_of({"H0", "L0"}, "free length", false);
+  Design d = in.d;
+  auto& metres = in.metres;
   d.r = wire == "r" ? metres["r"] : metres["d"] / 2.0;
   const double wire_d = 2.0 * d.r;
   if (coil == "R") d.R = metres["R"];
@@ -135,6 +143,23 @@ Design parse_design(const std::string& text, const std::vector<Material>& materi
   else d.R = (metres["ID"] + wire_d) / 2.0;
   if (!free.empty()) d.H0 = metres[free];
   return d;
+}
+
+}  // namespace
+
+Design parse_design(const std::string& text, const std::vector<Material>& materials, const std::string& what) {
+  const std::string where = what + " \"" + text + "\"";
+  const Fail fail = [&](const std::string& item, const std::string& rule) { throw InputError(where + ": " + item + ": " + rule); };
+  if (trim(text).empty()) throw InputError(where + ": empty design: " + kUsage);
+  Items in;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    if (comma == std::string::npos) comma = text.size();
+    read_item(trim(text.substr(start, comma - start)), materials, fail, &in);
+    start = comma + 1;
+  }
+  return assemble(in, fail);
 }
 
 }  // namespace springopt

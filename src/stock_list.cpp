@@ -324,6 +324,99 @@ class Reader {
     return s;
   }
 
+  // The mean coil diameter [m] of row `r`: D, or D = OD − d, or D = ID + d, formed in the
+  // diameter's unit first (so 33 mm − 3 mm is exactly 30 mm). The first of D, OD, ID given
+  // is used; the others must agree with it within kDiameterAgreement. `text` says how it
+  // was formed. nullopt (issues added) when none is usable.
+  template <class Col>
+  std::optional<double> coil_of(const CsvRecord& r, int fd, std::optional<double> wire, double wire_raw, const Col& col,
+                                std::string* text_out) {
+    std::optional<double> coil;
+    std::string& coil_text = *text_out;
+    for (Quantity q : {Quantity::D, Quantity::OD, Quantity::ID}) {
+      if (find(q) < 0) continue;
+      const int fc = col(q);
+      double raw = 0.0;
+      const auto c = length(r, fc, true, Dimension::coil_diameter, &raw);
+      if (!c || !wire) continue;
+      double mean = *c;
+      std::string text = "D = " + si(mean) + " m";
+      if (q != Quantity::D) {
+        const double u = cols_[fc].meaning.to_si;
+        const double d_in_unit = u == cols_[fd].meaning.to_si ? wire_raw : *wire / u;
+        mean = to_si(q == Quantity::OD ? raw - d_in_unit : raw + d_in_unit, u);
+        text = std::string(q == Quantity::OD ? "D = OD - d = " : "D = ID + d = ") + si(mean) + " m";
+      }
+      if (!coil) {
+        coil = mean;
+        coil_text = text;
+      } else if (!(std::abs(mean - *coil) <= kDiameterAgreement)) {
+        add(r.line, cols_[fc].header, r.fields[fc],
+            "disagrees with the other diameter: " + text + " but " + coil_text +
+                " (they must agree within 0.1 mm, the rounding of diameters printed to 0.1 mm; is one of them "
+                "mislabelled, or in another unit?)");
+      }
+    }
+    return coil;
+  }
+
+  // The vendor's published figures of row `r` (solid length, rate, load, price, stock,
+  // finish) and the cells that the model does not read.
+  template <class Col>
+  void vendor_figures(const CsvRecord& r, const Col& col, const Design& d, VendorData* vendor, StockItem* out) {
+    vendor->solid_length = length(r, col(Quantity::Lc), false, Dimension::free_length);
+    if (vendor->solid_length && d.H0 && !(*vendor->solid_length < *d.H0)) {
+      const int f = col(Quantity::Lc);
+      add(r.line, cols_[f].header, r.fields[f], "the solid length must be below the free length L0 = " + si(*d.H0) + " m");
+    }
+    vendor->rate = positive(r, col(Quantity::rate), false);
+    vendor->max_load = positive(r, col(Quantity::max_load), false);
+    for (Quantity q : {Quantity::price, Quantity::stock}) {
+      const int f = col(q);
+      if (f < 0) continue;
+      const auto x = number(r, f, false);
+      if (!x) continue;
+      if (!(*x >= 0.0)) {
+        add(r.line, cols_[f].header, r.fields[f], "must be >= 0");
+        continue;
+      }
+      if (q == Quantity::stock && std::floor(*x) != *x) {  // issue 30: a count of springs
+        add(r.line, cols_[f].header, r.fields[f], "must be a whole number of springs");
+        continue;
+      }
+      if (q == Quantity::price) vendor->price = x, vendor->currency = cols_[f].meaning.unit;
+      else vendor->stock = x;
+    }
+    if (const int f = col(Quantity::finish); f >= 0) vendor->finish = r.fields[f];
+    out->vendor.reserve(cols_.size());
+    for (std::size_t f = 0; f < cols_.size(); ++f) {
+      switch (cols_[f].meaning.quantity) {
+        case Quantity::part: case Quantity::material: case Quantity::d: case Quantity::D: case Quantity::OD:
+        case Quantity::ID: case Quantity::n: case Quantity::n_total: case Quantity::L0: case Quantity::Rm:
+        case Quantity::end_type:
+          break;
+        default:
+          out->vendor.emplace_back(cols_[f].header, r.fields[f]);
+      }
+    }
+  }
+
+  // The bounds every spring keeps (bounds.hpp), checked on a row whose quantities are each
+  // valid, so that a row breaking them is named here (file, row, column, value) rather
+  // than later as "design I" of the search (issue 30).
+  template <class Col>
+  void check_spring(const CsvRecord& r, const Col& col, int fd, const Design& d) {
+    if (!row_issues_.empty() || !(d.n > 0.0) || !(d.R > 0.0) || !(d.r > 0.0) || !d.H0) return;
+    const bounds::Violation v = bounds::spring_violation(d.n, d.R, d.r, *d.H0);
+    if (!v) return;
+    int f = v.key == "n" ? col(Quantity::n) : v.key == "r" ? fd : v.key == "H0" ? col(Quantity::L0) : -1;
+    if (v.key == "R")
+      for (Quantity q : {Quantity::D, Quantity::OD, Quantity::ID})
+        if (f < 0) f = col(q);
+    if (f < 0) return;
+    add(r.line, cols_[f].header, r.fields[f], v.rule);
+  }
+
   // ---- Rows ------------------------------------------------------------------------------
 
   bool row(CsvRecord& r, StockItem* out) {
@@ -371,35 +464,8 @@ class Reader {
     const int fd = col(Quantity::d);
     double wire_raw = 0.0;
     const auto wire = length(r, fd, true, Dimension::wire_diameter, &wire_raw);
-    // The coil: D, or D = OD − d, or D = ID + d, formed in the diameter's unit first (so
-    // 33 mm − 3 mm is exactly 30 mm). The first of D, OD, ID given is used; the others must
-    // agree with it within kDiameterAgreement.
-    std::optional<double> coil;
     std::string coil_text;
-    for (Quantity q : {Quantity::D, Quantity::OD, Quantity::ID}) {
-      if (find(q) < 0) continue;
-      const int fc = col(q);
-      double raw = 0.0;
-      const auto c = length(r, fc, true, Dimension::coil_diameter, &raw);
-      if (!c || !wire) continue;
-      double mean = *c;
-      std::string text = "D = " + si(mean) + " m";
-      if (q != Quantity::D) {
-        const double u = cols_[fc].meaning.to_si;
-        const double d_in_unit = u == cols_[fd].meaning.to_si ? wire_raw : *wire / u;
-        mean = to_si(q == Quantity::OD ? raw - d_in_unit : raw + d_in_unit, u);
-        text = std::string(q == Quantity::OD ? "D = OD - d = " : "D = ID + d = ") + si(mean) + " m";
-      }
-      if (!coil) {
-        coil = mean;
-        coil_text = text;
-      } else if (!(std::abs(mean - *coil) <= kDiameterAgreement)) {
-        add(r.line, cols_[fc].header, r.fields[fc],
-            "disagrees with the other diameter: " + text + " but " + coil_text +
-                " (they must agree within 0.1 mm, the rounding of diameters printed to 0.1 mm; is one of them "
-                "mislabelled, or in another unit?)");
-      }
-    }
+    const std::optional<double> coil = coil_of(r, fd, wire, wire_raw, col, &coil_text);
     if (wire && coil) {
       if (!(*wire < *coil))
         add(r.line, cols_[fd].header, r.fields[fd],
@@ -433,39 +499,8 @@ class Reader {
         else out->n_total = vendor->n_total = *nt;
       }
     }
-    // The vendor's published figures.
-    vendor->solid_length = length(r, col(Quantity::Lc), false, Dimension::free_length);
-    if (vendor->solid_length && d.H0 && !(*vendor->solid_length < *d.H0)) {
-      const int f = col(Quantity::Lc);
-      add(r.line, cols_[f].header, r.fields[f],
-          "the solid length must be below the free length L0 = " + si(*d.H0) + " m");
-    }
-    vendor->rate = positive(r, col(Quantity::rate), false);
-    vendor->max_load = positive(r, col(Quantity::max_load), false);
-    for (Quantity q : {Quantity::price, Quantity::stock}) {
-      const int f = col(q);
-      if (f < 0) continue;
-      const auto x = number(r, f, false);
-      if (!x) continue;
-      if (!(*x >= 0.0)) {
-        add(r.line, cols_[f].header, r.fields[f], "must be >= 0");
-        continue;
-      }
-      if (q == Quantity::price) vendor->price = x, vendor->currency = cols_[f].meaning.unit;
-      else vendor->stock = x;
-    }
-    if (const int f = col(Quantity::finish); f >= 0) vendor->finish = r.fields[f];
-    out->vendor.reserve(cols_.size());
-    for (std::size_t f = 0; f < cols_.size(); ++f) {
-      switch (cols_[f].meaning.quantity) {
-        case Quantity::part: case Quantity::material: case Quantity::d: case Quantity::D: case Quantity::OD:
-        case Quantity::ID: case Quantity::n: case Quantity::n_total: case Quantity::L0: case Quantity::Rm:
-        case Quantity::end_type:
-          break;
-        default:
-          out->vendor.emplace_back(cols_[f].header, r.fields[f]);
-      }
-    }
+    vendor_figures(r, col, d, vendor.get(), out);
+    check_spring(r, col, fd, d);
     vendor->headers = headers_;
     vendor->cells = std::move(r.fields);
     d.vendor = vendor;

@@ -59,6 +59,11 @@ struct Violation {
 };
 Violation spring_violation(double n, double R, double r, double H0);
 
+/// The bound on active coils alone (the first rule of spring_violation): "" if
+/// kCoilsMin <= n <= kCoilsMax, else the rule; for a list of n values read before any
+/// spring is made (a series, a stock row).
+std::string coils_rule(double n);
+
 /// "" if lo <= v <= hi, else the rule "must be in [lo, hi] UNIT (REASON)"; NaN fails.
 std::string range_rule(double v, double lo, double hi, const char* unit, const char* reason);
 

@@ -57,8 +57,10 @@ struct Problem {
 /// R, D, OD, ID, the wire as r or d, the free length as H0 or L0 ("D=30mm,d=3mm,L0=105mm").
 /// n may be fractional; material is an id, or a name or alias of `materials`. A length
 /// implausible for its quantity (a radius of 15 m) is refused with the likely unit slip.
-/// Throws InputError quoting the text and the offending item.
-Design parse_design(const std::string& text, const std::vector<Material>& materials = {});
+/// Throws InputError "WHAT "TEXT": ITEM: RULE" (`what` names where the text was given:
+/// "--design" by default, "--expect 2 design" for a design inside an expectation).
+Design parse_design(const std::string& text, const std::vector<Material>& materials = {},
+                    const std::string& what = "--design");
 
 /// The first rule design `d` breaks against problem `p`, in this order: n >= 1 (and
 /// finite), R > 0, r > 0, r < R, H0 > 0, the bounds of bounds.hpp (H0 defaulting to the

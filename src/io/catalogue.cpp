@@ -105,7 +105,11 @@ Series parse_series(const nlohmann::json& j, const std::string& where, const std
   Series s;
   s.description = o.string("description", "");
   s.source = o.string("source", "");
-  s.n = value_list<int>(o, "n", false, read_integer(1, "must be >= 1 (active coils)"));
+  const auto read_n = [](const json& v, int* out) -> std::string {
+    const std::string rule = read_integer(1, "must be >= 1 (active coils)")(v, out);
+    return rule.empty() ? bounds::coils_rule(*out) : rule;  // issue 30: named here, not as "design 0"
+  };
+  s.n = value_list<int>(o, "n", false, read_n);
   s.material = value_list<int>(o, "material", false, read_integer(-1000000000, ""));
   s.R = value_list<double>(o, "R", false, read_positive);
   s.r = value_list<double>(o, "r", false, read_positive);

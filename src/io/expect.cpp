@@ -57,26 +57,61 @@ void check_criterion(const Criterion& c, const nlohmann::json& j, const Problem&
   if (j.contains("tie")) check_tie_in_problem(c.tie, c.figure, p.tolerances.has_value(), j.at("tie"), where, path + "/tie");
 }
 
-std::vector<std::string> check_list(const nlohmann::json& v, const std::string& where) {
+// The "checks" of a passes_checks expectation found in `where` at `path`: "all", a name or
+// an array of names; an unknown one is named at its own path (PATH/I).
+std::vector<std::string> check_list(const nlohmann::json& v, const std::string& where, const std::string& path) {
   std::vector<std::string> out;
+  std::vector<std::string> paths;
   if (v.is_string()) {
     out.push_back(v.get<std::string>());
+    paths.push_back(path);
   } else if (v.is_array() && !v.empty()) {
-    for (const auto& x : v) {
-      if (!x.is_string()) throw InputError(input_error_message(where, "", v, "must be \"all\" or an array of check names"));
-      out.push_back(x.get<std::string>());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_string())
+        throw InputError(input_error_message(where, path + "/" + std::to_string(i), v[i], "must be a check name (a string)"));
+      out.push_back(v[i].get<std::string>());
+      paths.push_back(path + "/" + std::to_string(i));
     }
   } else {
-    throw InputError(input_error_message(where, "", v, "must be \"all\" or a non-empty array of check names"));
+    throw InputError(input_error_message(where, path, v, "must be \"all\" or a non-empty array of check names"));
   }
   const auto& names = check_names();
-  for (const std::string& c : out)
-    if (c != "all" && std::find(names.begin(), names.end(), c) == names.end()) {
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (out[i] != "all" && std::find(names.begin(), names.end(), out[i]) == names.end()) {
       std::string list = "all";
       for (const auto& n : names) list += ", " + n;
-      throw InputError(input_error_message(where, "", nlohmann::json(c), "unknown check (checks: " + list + ")"));
+      throw InputError(input_error_message(where, paths[i], nlohmann::json(out[i]), "unknown check (checks: " + list + ")"));
     }
   return out;
+}
+
+// An expectation's "design": an object, {"part": ID}, or "selected" / "reference";
+// required for every kind but all_tie (where it is an input error) and figure_range.
+void read_design(const JsonObject& o, const Problem& p, const std::string& kind, Expectation* out) {
+  Expectation& e = *out;
+  if (o.has("design")) {
+    const nlohmann::json& d = o.at("design");
+    if (d.is_string()) {
+      const std::string t = d.get<std::string>();
+      if (t == "selected") e.design.kind = DesignRef::Kind::selected;
+      else if (t == "reference") e.design.kind = DesignRef::Kind::reference;
+      else o.fail("design", "must be a design object, \"selected\" or \"reference\"");
+    } else {
+      const JsonObject dj = o.object("design");
+      if (dj.has("part") && dj.at("part").is_string() && dj.has("n") == false) {
+        dj.allow_only({"part"});
+        e.design.kind = DesignRef::Kind::part;
+        e.design.part = dj.string("part");
+      } else {
+        e.design.kind = DesignRef::Kind::design;
+        e.design.design = parse_design_object(dj, p);
+      }
+    }
+    if (e.kind == Kind::all_tie)
+      o.fail("design", "has no use for kind \"all_tie\" (it compares every admissible design of the stage)");
+  } else if (e.kind != Kind::all_tie && e.kind != Kind::figure_range) {
+    o.fail("design", "required for kind \"" + kind + "\" (a design object, \"selected\" or \"reference\")");
+  }
 }
 
 }  // namespace
@@ -101,30 +136,7 @@ std::vector<Expectation> parse_expectations(const nlohmann::json& array, const P
     auto k = std::find_if(kind_names().begin(), kind_names().end(), [&](const auto& x) { return kind == x.first; });
     if (k == kind_names().end()) o.fail("kind", "must be one of " + kind_list());
     e.kind = k->second;
-    // The design: an object, or "selected" / "reference".
-    if (o.has("design")) {
-      const nlohmann::json& d = o.at("design");
-      if (d.is_string()) {
-        const std::string t = d.get<std::string>();
-        if (t == "selected") e.design.kind = DesignRef::Kind::selected;
-        else if (t == "reference") e.design.kind = DesignRef::Kind::reference;
-        else o.fail("design", "must be a design object, \"selected\" or \"reference\"");
-      } else {
-        const JsonObject dj = o.object("design");
-        if (dj.has("part") && dj.at("part").is_string() && dj.has("n") == false) {
-          dj.allow_only({"part"});
-          e.design.kind = DesignRef::Kind::part;
-          e.design.part = dj.string("part");
-        } else {
-          e.design.kind = DesignRef::Kind::design;
-          e.design.design = parse_design_object(dj, p);
-        }
-      }
-      if (e.kind == Kind::all_tie)
-        o.fail("design", "has no use for kind \"all_tie\" (it compares every admissible design of the stage)");
-    } else if (e.kind != Kind::all_tie && e.kind != Kind::figure_range) {
-      o.fail("design", "required for kind \"" + kind + "\" (a design object, \"selected\" or \"reference\")");
-    }
+    read_design(o, p, kind, &e);
     if (o.has("is")) {
       if (!is_membership(e.kind) && e.kind != Kind::all_tie) o.fail("is", "is allowed only for selected, runner_up, in_optimal_set and all_tie");
       if (!o.at("is").is_boolean()) o.fail("is", "must be true or false");
@@ -166,7 +178,7 @@ std::vector<Expectation> parse_expectations(const nlohmann::json& array, const P
         if (o.has(key)) o.fail(key, "has no use for this kind");
     }
     if (e.kind == Kind::passes_checks) {
-      e.checks = o.has("checks") ? check_list(o.at("checks"), where + ": " + o.path_of("checks")) : std::vector<std::string>{"all"};
+      e.checks = o.has("checks") ? check_list(o.at("checks"), where, o.path_of("checks")) : std::vector<std::string>{"all"};
     } else if (o.has("checks")) {
       o.fail("checks", "has no use for this kind");
     }
@@ -209,7 +221,7 @@ Expectation parse_expectation_text(const std::string& text, const Problem& p, in
     if (at < w.size() && (w[at] == "selected" || w[at] == "reference")) {
       j["design"] = w[at++];
     } else if (at < w.size() && w[at].find('=') != std::string::npos) {
-      j["design"] = to_json(parse_design(w[at++]));
+      j["design"] = to_json(parse_design(w[at++], p.materials, where + " design"));
     } else if (required) {
       fail("needs a design (n=10,material=4,R=0.015,r=0.0015, \"selected\" or \"reference\")");
     }
