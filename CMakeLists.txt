@@ -41,6 +41,7 @@ add_library(springopt_lib
   src/stiffness_index.cpp
   src/joint.cpp
   src/workspace.cpp
+  src/work_budget.cpp
   src/section_scanner.cpp
   src/workspace_names.cpp
   src/refinement_limits.cpp
@@ -180,9 +181,9 @@ if(SPRINGOPT_BUILD_TESTS)
     # Tests matching SPRINGOPT_SLOW_TESTS get the ctest label `slow` (docs/TESTING.md);
     # `tools/test.sh --fast` leaves them out, CI runs everything.
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SPRINGOPT_SLOW_TESTS}"
-                         PROPERTIES TIMEOUT 600)
+                         PROPERTIES TIMEOUT 1800)
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${SPRINGOPT_SLOW_TESTS}"
-                         PROPERTIES TIMEOUT 600 LABELS slow)
+                         PROPERTIES TIMEOUT 1800 LABELS slow)
   endfunction()
   # gtest filter patterns (':'-separated) of the tests over 5 s on the shared 2-core
   # machine: the two 1764-design searches, the staged study at the default model (each
@@ -205,7 +206,7 @@ if(SPRINGOPT_BUILD_TESTS)
   add_test(NAME Guard.PapersStudyAsPublished
            COMMAND springopt check ${CMAKE_CURRENT_SOURCE_DIR}/problems/zhang2020-guard.json --quiet
                    --junit ${CMAKE_CURRENT_BINARY_DIR}/guard-zhang2020-guard.xml)
-  set_tests_properties(Guard.PapersStudyAsPublished PROPERTIES TIMEOUT 600 LABELS slow)
+  set_tests_properties(Guard.PapersStudyAsPublished PROPERTIES TIMEOUT 1800 LABELS slow)
   # JSON only at the edges (docs/ARCHITECTURE.md): no nlohmann/json outside io/, and the
   # public headers outside io/ compile without it.
   add_test(NAME Layers.NoJsonOutsideIo

@@ -1,6 +1,7 @@
 // The design's checks against its problem and the spring it builds (the problem's JSON
 // reading is in src/io/problem.cpp).
 #include "springopt/problem.hpp"
+#include "springopt/work_budget.hpp"
 
 #include <cmath>
 #include <string>
@@ -54,6 +55,9 @@ Spring make_spring(const Problem& p, const Design& d, const std::string& where) 
   s.E = m.E;
   s.G = m.G;
   s.H0 = d.H0.value_or(p.free_height);
+  // Bounded work (work_budget.hpp): refused here, with the design named, before any work.
+  if (const std::string rule = work_rule(p.model.spring, p.model.workspace, s.n); !rule.empty())
+    throw InputError(where + ": n=" + design_value_text(d, "n") + ": " + rule);
   return s;
 }
 

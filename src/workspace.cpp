@@ -1,4 +1,5 @@
 #include "springopt/workspace.hpp"
+#include "springopt/work_budget.hpp"
 #include "springopt/valid.hpp"
 #include "springopt/detail/refinement_limits.hpp"
 #include "section_scanner.hpp"
@@ -241,6 +242,8 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
   require_valid(lim, "analyse_workspace", "limits");
   require_valid(sopt, "analyse_workspace", "spring options");
   require_valid(wopt, "analyse_workspace", "workspace options");
+  if (const std::string rule = work_rule(sopt, wopt, s.n); !rule.empty())
+    throw std::invalid_argument("analyse_workspace: " + rule);
   WorkspaceResult res;
   SectionScanner scan(j, s, lim, sopt, wopt.ny, &res, &observer);
   if (wopt.coarse) return coarse_pass(j, lim, wopt, scan, res);
@@ -288,7 +291,7 @@ WorkspaceResult analyse_workspace(const Joint& j, const Spring& s, const Limits&
   res.A_w_tol = tt.tol_w;
   res.y_root_tol = tt.y_root;
   ThetaIntegrator integ(scan, tt.tol_w, tt.tol_xy, tt.floor_w || tt.floor_xy, span, wopt.max_depth,
-                        wopt.max_sections, wopt.predicted_sections, &res);
+                        section_budget(sopt, wopt, s.n), wopt.predicted_sections, &res);  // work_budget.hpp
   integ.start(np);
   for (int i = 0; i < np; ++i) {
     const double a = lim.theta_min + i * h, b = i + 1 == np ? lim.theta_max : a + h;
@@ -310,6 +313,7 @@ std::vector<MapRow> workspace_map(const Joint& j, const Spring& s, const Limits&
   require_valid(sopt, "workspace_map", "spring options");
   if (ny < 1 || ntheta < 1 || ny > 100000 || ntheta > 100000)
     throw std::invalid_argument("workspace_map: ny and ntheta must be in [1, 100000]");
+  if (const std::string rule = map_rule(ny, ntheta); !rule.empty()) throw std::invalid_argument("workspace_map: " + rule);
   std::vector<MapRow> rows;
   rows.reserve(static_cast<size_t>(ny + 1) * (ntheta + 1));
   PoseScratch scratch;  // y fastest: one θ per row of the grid

@@ -16,6 +16,7 @@
 #include "springopt/output_file.hpp"
 #include "springopt/problem.hpp"
 #include "springopt/search.hpp"
+#include "springopt/work_budget.hpp"
 
 namespace springopt::cli {
 
@@ -146,6 +147,7 @@ int run_map(int argc, char** argv) {
   const Problem& p = sub.problem;
   const int ny = a.integer("ny", 1, 4096).value_or(60);
   const int nt = a.integer("ntheta", 1, 4096).value_or(74);
+  if (const std::string rule = map_rule(ny, nt); !rule.empty()) throw InputError("--ny " + std::to_string(ny) + " --ntheta " + std::to_string(nt) + ": " + rule);
   const Spring s = make_spring(p, sub.design, sub.where);
   std::ostringstream out;
   out.precision(10);
