@@ -182,3 +182,20 @@ TEST_F(Check, BadInputExitsTwoNamingThePathAndWritesNothing) {
 }
 
 }  // namespace
+
+// Issue 30 item 10 (before: an id with U+FFFE or U+FFFF made the JUnit file not
+// well-formed). The oracle is Python's XML parser, which shares no code with the writer.
+TEST_F(Check, TheJUnitFileIsWellFormedWhateverTheIds) {
+  const std::string p = with_expect("odd.json", json::array({
+      {{"id", "a\xEF\xBF\xBE" "b"}, {"kind", "selected"}, {"design", part_of("selected")}},
+      {{"id", "c\xEF\xBF\xBF" "d<&>\"'"}, {"kind", "selected"}, {"design", part_of("selected")}}}));
+  const std::string junit = dir_.path() + "/j.xml";
+  const Outcome o = run("check " + p + " --quiet --junit " + junit);
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string xml = slurp(junit);
+  EXPECT_EQ(xml.find("\xEF\xBF\xBE"), std::string::npos);
+  EXPECT_EQ(xml.find("\xEF\xBF\xBF"), std::string::npos);
+  EXPECT_NE(xml.find("a\xEF\xBF\xBD" "b"), std::string::npos) << "replaced by U+FFFD";
+  const std::string parse = "python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])' " + junit;
+  EXPECT_EQ(std::system(parse.c_str()), 0) << xml;
+}
