@@ -186,6 +186,61 @@ Verdict membership(const Expectation& e, const SearchOutcome& out, const View& v
 
 }  // namespace
 
+namespace {
+
+// all_tie: every admissible design of the view ties with the best on the criterion.
+Verdict all_tie_verdict(const Expectation& e, const SearchOutcome& out, const View& v, const Criterion& c) {
+  Verdict r;
+  if (v.candidates.empty()) throw InputError(e.where + ": " + v.name + " has no admissible design");
+  const std::size_t best = best_of(v, out, c);
+  std::size_t tied = 0, worst = best;
+  double worst_gap = -1.0;
+  for (std::size_t i : v.candidates) {
+    if (ties_on(c, out.evaluations[i], out.evaluations[best])) ++tied;
+    const double gap = std::abs(figure(out.evaluations[i], e.figure) - figure(out.evaluations[best], e.figure));
+    if (gap > worst_gap) worst_gap = gap, worst = i;
+  }
+  r.expected = "all " + std::to_string(v.candidates.size()) + " admissible designs of the " + v.name + " tie on " + e.figure;
+  r.found = std::to_string(tied) + " of " + std::to_string(v.candidates.size()) + " tie with the best, " +
+            label(out, best) + " with " + num(figure(out.evaluations[best], e.figure));
+  r.margin = "farthest " + label(out, worst) + ": " + margin_text(c, out.evaluations[worst], out.evaluations[best]);
+  r.holds = (tied == v.candidates.size()) == e.is;
+  if (!e.is) r.expected = "not " + r.expected;
+  r.rule = e.figure + " (" + (c.maximise ? "max" : "min") + ") ties with the best " + describe_tie(c.tie);
+  return r;
+}
+
+// passes_checks: design `id` passes the named checks (or every required one).
+Verdict checks_verdict(const Expectation& e, const SearchOutcome& out, std::size_t id_value) {
+  Verdict r;
+  const std::optional<std::size_t> id = id_value;
+  const Evaluation& a = out.evaluations[id_value];
+  std::vector<std::string> names;
+  for (const std::string& n : e.checks) {
+    if (n != "all") {
+      names.push_back(n);
+      continue;
+    }
+    for (const CheckResult& cr : a.checks)
+      if (!cr.advisory) names.push_back(cr.name);
+  }
+  std::string failing;
+  for (const std::string& n : names) {
+    auto it = std::find_if(a.checks.begin(), a.checks.end(), [&](const CheckResult& cr) { return cr.name == n; });
+    if (it == a.checks.end()) throw InputError(e.where + "/checks: value \"" + n + "\": the run has no result for this check");
+    if (it->status != CheckResult::Status::pass)
+      failing += (failing.empty() ? "" : ", ") + n + " (" + io::name_of(io::kCheckStatuses, it->status) + ": " + num(it->value) + " " + it->relation + " " + num(it->limit) + " " + it->unit + ")";
+  }
+  r.expected = label(out, id) + " passes " + (e.checks == std::vector<std::string>{"all"} ? "every required check" : std::to_string(names.size()) + " named checks");
+  r.found = failing.empty() ? "passes all " + std::to_string(names.size()) : "fails " + failing;
+  r.margin = "-";
+  r.holds = failing.empty();
+  r.rule = "maker's checks (docs/MANUFACTURABILITY.md); not evaluable counts as failing";
+  return r;
+}
+
+}  // namespace
+
 std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, const SearchSpec& s,
                                         const SearchOutcome& out) {
   std::vector<Verdict> all;
@@ -231,50 +286,12 @@ std::vector<Verdict> check_expectations(const std::vector<Expectation>& ex, cons
                  ", best over the " + std::to_string(v.candidates.size()) + " admissible designs of the " + v.name;
         break;
       }
-      case Kind::all_tie: {
-        if (v.candidates.empty()) throw InputError(e.where + ": " + v.name + " has no admissible design");
-        const std::size_t best = best_of(v, out, c);
-        std::size_t tied = 0, worst = best;
-        double worst_gap = -1.0;
-        for (std::size_t i : v.candidates) {
-          if (ties_on(c, out.evaluations[i], out.evaluations[best])) ++tied;
-          const double gap = std::abs(figure(out.evaluations[i], e.figure) - figure(out.evaluations[best], e.figure));
-          if (gap > worst_gap) worst_gap = gap, worst = i;
-        }
-        r.expected = "all " + std::to_string(v.candidates.size()) + " admissible designs of the " + v.name + " tie on " + e.figure;
-        r.found = std::to_string(tied) + " of " + std::to_string(v.candidates.size()) + " tie with the best, " +
-                  label(out, best) + " with " + num(figure(out.evaluations[best], e.figure));
-        r.margin = "farthest " + label(out, worst) + ": " + margin_text(c, out.evaluations[worst], out.evaluations[best]);
-        r.holds = (tied == v.candidates.size()) == e.is;
-        if (!e.is) r.expected = "not " + r.expected;
-        r.rule = e.figure + " (" + (c.maximise ? "max" : "min") + ") ties with the best " + describe_tie(c.tie);
+      case Kind::all_tie:
+        r = all_tie_verdict(e, out, v, c);
         break;
-      }
-      case Kind::passes_checks: {
-        const Evaluation& a = out.evaluations[*id];
-        std::vector<std::string> names;
-        for (const std::string& n : e.checks) {
-          if (n != "all") {
-            names.push_back(n);
-            continue;
-          }
-          for (const CheckResult& cr : a.checks)
-            if (!cr.advisory) names.push_back(cr.name);
-        }
-        std::string failing;
-        for (const std::string& n : names) {
-          auto it = std::find_if(a.checks.begin(), a.checks.end(), [&](const CheckResult& cr) { return cr.name == n; });
-          if (it == a.checks.end()) throw InputError(e.where + "/checks: value \"" + n + "\": the run has no result for this check");
-          if (it->status != CheckResult::Status::pass)
-            failing += (failing.empty() ? "" : ", ") + n + " (" + io::name_of(io::kCheckStatuses, it->status) + ": " + num(it->value) + " " + it->relation + " " + num(it->limit) + " " + it->unit + ")";
-        }
-        r.expected = label(out, id) + " passes " + (e.checks == std::vector<std::string>{"all"} ? "every required check" : std::to_string(names.size()) + " named checks");
-        r.found = failing.empty() ? "passes all " + std::to_string(names.size()) : "fails " + failing;
-        r.margin = "-";
-        r.holds = failing.empty();
-        r.rule = "maker's checks (docs/MANUFACTURABILITY.md); not evaluable counts as failing";
+      case Kind::passes_checks:
+        r = checks_verdict(e, out, *id);
         break;
-      }
       case Kind::figure_range: {
         const double x = figure(out.evaluations[*id], e.figure);
         r.expected = e.figure + " of " + label(out, id) + " in [" + (e.min ? num(*e.min) : "-inf") + ", " + (e.max ? num(*e.max) : "inf") + "]";

@@ -270,18 +270,8 @@ class Checker {
     margin(b, at);
   }
 
-  void run(const json& j) {
-    string(j, "", "springopt_version", true);
-    const json& pr = object(j, "", "problem");
-    string(pr, "/problem", "file");
-    string(pr, "/problem", "name");
-    object(pr, "/problem", "document");
-    object(j, "", "model", true);
-    const json& designs = array(j, "", "designs");
-    designs_ = static_cast<long long>(designs.size());
-    compact_.assign(designs.size(), false);
-    for (std::size_t i = 0; i < designs.size(); ++i)
-      compact_[i] = designs[i].is_object() && designs[i].contains("compact") && designs[i].at("compact") == true;
+  // /search: space, method, shard, the count of designs.
+  void search(const json& j) {
     const json& s = object(j, "", "search");
     string(s, "/search", "space");
     const json& method = member(s, "/search", "method");
@@ -295,25 +285,10 @@ class Checker {
     integer(s, "/search", "designs_evaluated", designs_, designs_);
     if (s.contains("detail") && s.at("detail") != "compact" && s.at("detail") != "full")
       fail("/search/detail", s.at("detail"), "must be \"compact\" or \"full\"");
-    for (const char* key : {"objectives", "constraints"}) {
-      const json& a = array(j, "", key);
-      for (std::size_t i = 0; i < a.size(); ++i)
-        if (!a[i].is_object()) fail(std::string("/") + key + "/" + std::to_string(i), a[i], "must be a JSON object");
-    }
-    object(j, "", "selection_rule", true);
-    for (std::size_t i = 0; i < designs.size(); ++i) {
-      const std::string at = "/designs/" + std::to_string(i);
-      const json& d = designs[i];
-      evaluation(d, at);
-      integer(d, at, "id", static_cast<long long>(i), static_cast<long long>(i));
-      boolean(d, at, "admissible");
-      exclusions(d, at, "reasons");
-      exclusions(d, at, "advisories");
-      integer(d, at, "pareto_rank", -1, designs_);
-      const json& c = member(d, at, "crowding");
-      if (!(c.is_null() || c == "inf" || (c.is_number() && std::isfinite(c.get<double>()))))
-        fail(at + "/crowding", c, "must be a number, \"inf\" or null");
-    }
+  }
+
+  // /stages: each stage's members, optimal and tied sets, selection.
+  void stages(const json& j) {
     const json& stages = array(j, "", "stages");
     if (stages.empty()) fail("/stages", stages, "must list at least one stage");
     for (std::size_t i = 0; i < stages.size(); ++i) {
@@ -332,21 +307,11 @@ class Checker {
       id(st, at, "selected", true, true);
       id(st, at, "runner_up", true, true);
     }
-    ids(j, "", "pareto_front", true);
-    ids(j, "", "optimal_set", true);
-    const json& sel = object_or_null(j, "", "selected");
-    if (!sel.is_null()) {
-      brief(sel, "/selected");
-      string(sel, "/selected", "explanation", true);
-    }
-    const json& ru = object_or_null(j, "", "runner_up");
-    if (!ru.is_null()) brief(ru, "/runner_up");
-    const json& ref = object_or_null(j, "", "reference");
-    if (!ref.is_null()) {
-      brief(ref, "/reference");
-      string(ref, "/reference", "label");
-      for (const char* k : {"in_optimal_set", "is_selected", "evaluated_in_final_stage"}) boolean(ref, "/reference", k);
-    }
+  }
+
+  // The summaries after the designs: timing (results/1), checks, reasons, default
+  // constraints, the NLopt record.
+  void summaries(const json& j) {
     const json& tm = object(j, "", "timing", true);  // results/1 only (now in the run record)
     if (!tm.is_null())
       for (const char* k : {"wall_s", "evaluation_s_total", "evaluation_s_median"}) number(tm, "/timing", k, false, 0.0);
@@ -376,6 +341,57 @@ class Checker {
     }
     const json& nl = member(j, "", "nlopt", true);
     if (!nl.is_null() && !nl.is_array()) fail("/nlopt", nl, "must be an array or null");
+  }
+
+  void run(const json& j) {
+    string(j, "", "springopt_version", true);
+    const json& pr = object(j, "", "problem");
+    string(pr, "/problem", "file");
+    string(pr, "/problem", "name");
+    object(pr, "/problem", "document");
+    object(j, "", "model", true);
+    const json& designs = array(j, "", "designs");
+    designs_ = static_cast<long long>(designs.size());
+    compact_.assign(designs.size(), false);
+    for (std::size_t i = 0; i < designs.size(); ++i)
+      compact_[i] = designs[i].is_object() && designs[i].contains("compact") && designs[i].at("compact") == true;
+    search(j);
+    for (const char* key : {"objectives", "constraints"}) {
+      const json& a = array(j, "", key);
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (!a[i].is_object()) fail(std::string("/") + key + "/" + std::to_string(i), a[i], "must be a JSON object");
+    }
+    object(j, "", "selection_rule", true);
+    for (std::size_t i = 0; i < designs.size(); ++i) {
+      const std::string at = "/designs/" + std::to_string(i);
+      const json& d = designs[i];
+      evaluation(d, at);
+      integer(d, at, "id", static_cast<long long>(i), static_cast<long long>(i));
+      boolean(d, at, "admissible");
+      exclusions(d, at, "reasons");
+      exclusions(d, at, "advisories");
+      integer(d, at, "pareto_rank", -1, designs_);
+      const json& c = member(d, at, "crowding");
+      if (!(c.is_null() || c == "inf" || (c.is_number() && std::isfinite(c.get<double>()))))
+        fail(at + "/crowding", c, "must be a number, \"inf\" or null");
+    }
+    stages(j);
+    ids(j, "", "pareto_front", true);
+    ids(j, "", "optimal_set", true);
+    const json& sel = object_or_null(j, "", "selected");
+    if (!sel.is_null()) {
+      brief(sel, "/selected");
+      string(sel, "/selected", "explanation", true);
+    }
+    const json& ru = object_or_null(j, "", "runner_up");
+    if (!ru.is_null()) brief(ru, "/runner_up");
+    const json& ref = object_or_null(j, "", "reference");
+    if (!ref.is_null()) {
+      brief(ref, "/reference");
+      string(ref, "/reference", "label");
+      for (const char* k : {"in_optimal_set", "is_selected", "evaluated_in_final_stage"}) boolean(ref, "/reference", k);
+    }
+    summaries(j);
   }
 
  private:
