@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Build the libFuzzer harnesses of tests/fuzz with clang and run them ONE AT A TIME
 # (docs/TESTING.md, "Fuzzing"), each seeded from the shipped files:
-#   tools/fuzz.sh [SECONDS] [NAME...]   default 600 s each, all four: problem stock design results
+#   tools/fuzz.sh [SECONDS] [NAME...]   default 600 s each, all seven: problem stock design results
+#                                       expect tolerances space
 # Build dir build-fuzz/; corpora build-fuzz/corpus/NAME (kept between runs); logs
 # build-fuzz/logs/NAME.log; a crash, leak or timeout input goes to build-fuzz/artifacts/NAME/
 # (copy it into tests/fuzz/regressions/NAME/ once the cause is fixed). Every run is under
@@ -11,10 +12,10 @@ cd "$(dirname "$0")/.."
 secs=600
 if [[ "${1:-}" =~ ^[0-9]+$ ]]; then secs=$1; shift; fi
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(problem stock design results)
+[ ${#names[@]} -eq 0 ] && names=(problem stock design results expect tolerances space)
 for n in "${names[@]}"; do
-  case "$n" in problem|stock|design|results) ;;
-    *) echo "tools/fuzz.sh: unknown harness '$n' (problem, stock, design, results)" >&2; exit 2 ;;
+  case "$n" in problem|stock|design|results|expect|tolerances|space) ;;
+    *) echo "tools/fuzz.sh: unknown harness '$n' (problem, stock, design, results, expect, tolerances, space)" >&2; exit 2 ;;
   esac
 done
 B=build-fuzz
@@ -32,6 +33,9 @@ seed() {
     stock)   echo catalogs/*.csv ;;
     design)  echo tests/fuzz/seeds/design/* ;;
     results) echo tests/fuzz/seeds/results/*.json ;;  # small: results/ is 0.7 MB, 0.3 s a run under ASan
+    expect)  echo tests/fuzz/seeds/expect/* ;;
+    tolerances) echo catalogs/tolerances-en15800.json ;;
+    space)   echo tests/fuzz/seeds/space/* ;;
   esac
 }
 failed=0

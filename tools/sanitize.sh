@@ -34,7 +34,7 @@ jobs="$(nproc)"
 if [ "$mode" = ci ]; then
   B=build-asan-ci
   targets=(springopt test_hostile test_nan_sweep test_output_file fuzz_regress_problem fuzz_regress_stock
-           fuzz_regress_design fuzz_regress_results)
+           fuzz_regress_design fuzz_regress_results fuzz_regress_expect fuzz_regress_tolerances fuzz_regress_space)
   pattern='^(Hostile|NanFeasibility|OutputFile|FuzzRegression)\.'
   cmake -S . -B "$B" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g0" \
     -DSPRINGOPT_HOT_FLAGS=-O2 -DSPRINGOPT_SANITIZE=ON -DSPRINGOPT_BUILD_TESTS=ON -DSPRINGOPT_PYTHON=OFF >/dev/null
@@ -61,7 +61,7 @@ elif [ "$mode" = subset ]; then
   # The programs of the subset, and the test-name pattern of their tests.
   targets=(springopt test_hostile test_hostile_input test_nan_sweep test_output_file test_stock_list
            test_catalogue test_problem fuzz_regress_problem fuzz_regress_stock fuzz_regress_design
-           fuzz_regress_results)
+           fuzz_regress_results fuzz_regress_expect fuzz_regress_tolerances fuzz_regress_space)
   pattern='^(Hostile|StrictJson|Bounds|Digest|NanFeasibility|OutputFile|Materials|VendorList|Series|Stock|Design|Problem|ProblemErrors|ProblemFiles|FuzzRegression)\.'
   # -O1: the subset is dominated by compilation, not by the run.
   cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \

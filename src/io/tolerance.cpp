@@ -84,8 +84,9 @@ FigureInterval interval_from(const nlohmann::json& j) {
 
 }  // namespace
 
-ToleranceTables load_tolerance_tables(const std::string& file) {
-  const nlohmann::json doc = read_json_file(file);
+ToleranceTables load_tolerance_tables(const std::string& file) { return parse_tolerance_tables(read_json_file(file), file); }
+
+ToleranceTables parse_tolerance_tables(const nlohmann::json& doc, const std::string& file) {
   const JsonObject root(doc, file, "");
   root.allow_only({"format", "description", "grades", "mean_diameter", "free_length", "quality_factor", "rate", "wire_diameter"});
   if (root.string("format") != "springopt-tolerances/1") root.fail("format", "must be \"springopt-tolerances/1\"");

@@ -18,6 +18,8 @@ ToleranceSpec parse_tolerances(const nlohmann::json& j, const std::string& where
 
 /// Loads a tolerances catalogue (format "springopt-tolerances/1"). Throws InputError.
 ToleranceTables load_tolerance_tables(const std::string& file);
+/// As load_tolerance_tables for a document already read from `file` (named in messages).
+ToleranceTables parse_tolerance_tables(const nlohmann::json& doc, const std::string& file);
 
 /// {"grade", "method", "evaluations", "box": {"dD", "dd", "dL0", "rate", "extrapolated"},
 ///  "A_w" | "A_xy" | "min_fJ": {"lo", "hi", "error"}}; NaN bounds are written as null.
