@@ -38,8 +38,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::string kSource = SPRINGOPT_SOURCE_DIR;
-// The slowest case (csv-100k-rows-error-last) takes about 1.3 s of CPU in Release and about
-// 5 s under the sanitizers (measured, docs/TESTING.md): 60 s is over 10 times either.
+// The slowest case (csv-100k-rows-error-last) takes 0.7 s of CPU in Release and 4.4 s under
+// the sanitizers (measured 25 December 2026 at a load average of 9 on 2 cores, where it took
+// 8.5 s of wall time: the old 10 s wall-clock kill failed it): 60 s is over 10 times either.
 constexpr int kCpuLimitS = 60;
 constexpr int kWallGuardS = 600;
 const std::string kTable = kSource + "/tests/hostile/cases.tsv";

@@ -6,6 +6,7 @@
 #include "springopt/io/evaluation.hpp"
 #include "springopt/io/expect.hpp"
 #include "springopt/io/json_util.hpp"
+#include "springopt/io/selection.hpp"
 #include "springopt/io/problem.hpp"
 #include "springopt/io/results.hpp"
 #include "springopt/io/run_record.hpp"
@@ -62,6 +63,7 @@ CheckSubject load_check_subject(const std::string& file, bool file_expectations,
     c.run.problem = problem_of_file(doc, file);
     if (!doc.contains("search")) throw InputError(file + ": /search: value (missing): check runs the search the problem declares");
     c.run.spec = parse_study(doc, c.run.problem);
+    check_vendor_figures(doc, c.run.spec, file);
     if (doc.contains("expect")) block = doc.at("expect");
   }
   if (!block.is_null() && file_expectations) c.expectations = parse_expectations(block, c.run.problem, where, "/expect");

@@ -12,6 +12,7 @@
 #include "springopt/bounds.hpp"
 #include "springopt/io/catalogue.hpp"
 #include "springopt/io/json_util.hpp"
+#include "springopt/io/selection.hpp"
 #include "springopt/io/manufacturing.hpp"
 #include "springopt/io/tolerance.hpp"
 #include "springopt/types.hpp"
@@ -242,7 +243,10 @@ Problem load_problem(const std::string& file) { return problem_of_file(read_json
 LoadedStudy load_study(const std::string& file) {
   const nlohmann::json doc = read_json_file(file);
   LoadedStudy s{problem_of_file(doc, file), std::nullopt};
-  if (doc.contains("search")) s.study = parse_study(doc, s.problem);
+  if (doc.contains("search")) {
+    s.study = parse_study(doc, s.problem);
+    check_vendor_figures(doc, *s.study, file);
+  }
   return s;
 }
 

@@ -101,4 +101,20 @@ void check_tie_in_problem(const TieRule& tie, const std::string& figure, bool ha
     t.fail("kind", "\"error_estimate\" needs a figure with an error estimate; " + figure + " has none (docs/FIGURES.md)");
 }
 
+void check_vendor_figures(const json& doc, const SearchSpec& s, const std::string& where) {
+  if (s.kind == SpaceKind::stock) return;
+  for (const char* key : {"objectives", "constraints"}) {
+    if (!doc.contains(key) || !doc.at(key).is_array()) continue;
+    const json& list = doc.at(key);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_object() || !list[i].contains("figure") || !list[i].at("figure").is_string()) continue;
+      const std::string f = list[i].at("figure").get<std::string>();
+      if (f == "price" || f == "stock" || f == "rate_published" || f == "rate_deviation")
+        throw InputError(input_error_message(where, std::string("/") + key + "/" + std::to_string(i) + "/figure", json(f),
+                                             "a stock list's figure: it is undefined for every design of a space that is "
+                                             "not a stock list (/search/space/kind \"stock\", docs/CATALOGUES.md)"));
+    }
+  }
+}
+
 }  // namespace springopt

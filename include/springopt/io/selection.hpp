@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "springopt/search.hpp"
 #include "springopt/selection.hpp"
 
 namespace springopt {
@@ -38,6 +39,14 @@ void check_figure_in_problem(const std::string& figure, bool has_tolerances, con
 /// PATH/kind.
 void check_tie_in_problem(const TieRule& tie, const std::string& figure, bool has_tolerances,
                           const nlohmann::json& tie_json, const std::string& where, const std::string& path);
+
+/// A stock list's vendor figures (price, stock, rate_published, rate_deviation) are NaN
+/// for every design of another space (a product of series, a continuous search): as an
+/// objective or a figure constraint of such a space they are an input error (issue 30;
+/// before, a front of NaN designs beside a verdict that none is admissible). `doc` is the
+/// problem document found in `where`, `s` its parsed study. Throws InputError naming
+/// /objectives/I/figure or /constraints/I/figure.
+void check_vendor_figures(const nlohmann::json& doc, const SearchSpec& s, const std::string& where);
 
 /// The JSON form of `rule`; parse_selection(to_json(rule), ...) gives `rule` back.
 nlohmann::json to_json(const SelectionRule& rule);
