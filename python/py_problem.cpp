@@ -145,7 +145,10 @@ void bind_problem(pyb::module_& m) {
       .def_property("design", [](const PyProblem& pp) { return pp.p.design; },
                     [](PyProblem& pp, std::optional<Design> d) { pp.p.design = std::move(d); },
                     "the problem's /design (a copy: assign a Design to change it), or None")
-      .def_property_readonly("materials", [](const PyProblem& pp) { return pp.p.materials; }, "the material catalogue (copies)")
+      // A tuple, not a list: a list would be a fresh copy that p.materials.append(...)
+      // changed silently and uselessly (issue 30); a tuple has no append.
+      .def_property_readonly("materials", [](const PyProblem& pp) { return pybind11::tuple(pybind11::cast(pp.p.materials)); },
+                             "the material catalogue (a tuple of copies: read-only)")
       .def_property_readonly("has_search", [](const PyProblem& pp) { return document_has(pp.p, "search"); })
       .def("to_dict", [](const PyProblem& pp) { return from_text(edited_document_text(pp.p, pp.synced, -1)); },
            "The problem's JSON document with the changed fields written in.")

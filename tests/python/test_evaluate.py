@@ -107,3 +107,10 @@ def test_changed_fields_are_what_the_cli_computes_for_the_changed_file(springopt
     py["problem"] = cli["problem"]  # the file names differ, nothing else may
     assert without_timings(py) == without_timings(cli)
     assert p.to_dict()["limits"]["T_max"] == 120.0
+
+
+def test_materials_cannot_be_appended_to_silently(paper):
+    # Issue 30: p.materials.append(...) changed a fresh copy and did nothing; a tuple raises.
+    assert isinstance(paper.materials, tuple)
+    with pytest.raises(AttributeError):
+        paper.materials.append(paper.materials[0])
