@@ -69,11 +69,27 @@ const std::map<std::string, Meaning>& natives() {
   return m;
 }
 
-/// Lower-cased ASCII, '_' as a space, runs of spaces collapsed, trimmed.
+/// Lower-cased ASCII, '_' as a space, runs of spaces collapsed, trimmed; the umlauts of
+/// German headers composed and lower-cased (a, o, u + U+0308 and Ä, Ö, Ü become ä, ö, ü: the
+/// same header whether its file was written composed or decomposed, NFC or NFD).
 std::string normalise(const std::string& s) {
   std::string out;
-  for (char ch : s) {
-    char c = ch == '_' || ch == '\t' ? ' ' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const auto byte = [&](std::size_t i) { return i < s.size() ? static_cast<unsigned char>(s[i]) : 0u; };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
+    const char low = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if ((low == 'a' || low == 'o' || low == 'u') && byte(i + 1) == 0xCC && byte(i + 2) == 0x88) {  // + U+0308
+      out += low == 'a' ? "\xC3\xA4" : low == 'o' ? "\xC3\xB6" : "\xC3\xBC";
+      i += 2;
+      continue;
+    }
+    if (byte(i) == 0xC3 && (byte(i + 1) == 0x84 || byte(i + 1) == 0x96 || byte(i + 1) == 0x9C)) {  // Ä Ö Ü
+      out += '\xC3';
+      out += static_cast<char>(byte(i + 1) + 0x20);
+      ++i;
+      continue;
+    }
+    char c = ch == '_' || ch == '\t' ? ' ' : low;
     if (c == ' ' && (out.empty() || out.back() == ' ')) continue;
     out += c;
   }

@@ -134,6 +134,12 @@ TEST(VendorList, EveryBuiltInAliasAndUnitConverts) {
       {"Solid Length (mm)", "37.5", lc, 0.0375},
       {"Solid Height (in)", "1.5", lc, 1.5 * inch},
       {"Lc (cm)", "3.75", lc, 0.0375},
+      {"Blockl\xC3\xA4nge (mm)", "37.5", lc, 0.0375},
+      // Issue 30: decomposed Unicode (a + U+0308, as macOS writes names) and upper-case
+      // umlauts are the same header (before: kept as a text column).
+      {"Blockla\xCC\x88nge (mm)", "37.5", lc, 0.0375},
+      {"BLOCKL\xC3\x84NGE (mm)", "37.5", lc, 0.0375},
+      {"BLOCKLA\xCC\x88NGE (mm)", "37.5", lc, 0.0375},
       {"Price EUR", "4.5", price, 4.5},
       {"Unit Price (USD)", "4.5", price, 4.5},
       {"price_eur", "4.5", price, 4.5},
