@@ -12,6 +12,7 @@
 #include "springopt/io/evaluation.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/io/problem.hpp"
+#include "springopt/csv.hpp"
 #include "springopt/io/selection.hpp"
 #include "springopt/manufacturing.hpp"
 #include "springopt/paths.hpp"
@@ -208,6 +209,7 @@ Expectation parse_expectation_text(const std::string& text, const Problem& p, in
   auto fail = [&](const std::string& rule) -> Expectation {
     throw InputError(where + " \"" + text + "\": " + rule);
   };
+  if (std::size_t bad = 0; !valid_utf8(text, &bad)) return fail("is not valid UTF-8 (byte " + std::to_string(bad + 1) + ")");
   if (w.empty()) return fail("empty expectation");
   nlohmann::json j = {{"id", "cli-" + std::to_string(index)}, {"statement", text}};
   std::string kind = w[0];

@@ -30,7 +30,9 @@ std::string json_quoted_text(const std::string& s) {
 
 std::string input_error_message(const std::string& where, const std::string& path,
                                 const nlohmann::json& value, const std::string& rule) {
-  std::string v = value.is_discarded() ? std::string("(missing)") : value.dump();
+  // Invalid UTF-8 in a value (text given on the command line) is shown replaced, never
+  // an escaped exception of the JSON library (found by fuzz_expect, issue 30).
+  std::string v = value.is_discarded() ? std::string("(missing)") : value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   if (v.size() > 80) v = v.substr(0, 77) + "...";
   return where + ": " + (path.empty() ? std::string("/") : path) + ": value " + v + ": " + rule;
 }
