@@ -141,4 +141,8 @@ const std::vector<FigureDef>& vendor_figures() {
   return rows;
 }
 
+bool stock_list_only(const std::string& figure) {
+  return figure == "price" || figure == "stock" || figure == "rate_published" || figure == "rate_deviation";
+}
+
 }  // namespace springopt

@@ -180,6 +180,7 @@ SearchSpec parse_study(const nlohmann::json& doc, const Problem& p) {
       }
       o.allow_only({"figure", "op", "value", "check"});
       c.figure = figure_at(o, "figure");
+      check_figure_in_problem(c.figure.name(), p.tolerances.has_value(), where, o.path_of("figure"));  // issue 30 item 8
       const std::string op = o.choice("op", {">=", "<="}, "");
       if (op.empty()) o.fail("op", "required: \">=\" or \"<=\"");
       c.at_least = op == ">=";

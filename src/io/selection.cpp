@@ -5,6 +5,7 @@
 #include "springopt/io/enums.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
+#include "springopt/vendor.hpp"
 
 namespace springopt {
 namespace {
@@ -88,6 +89,43 @@ json to_json(const SelectionRule& rule) {
     criteria.push_back({{"figure", c.figure.name()}, {"sense", c.maximise ? "max" : "min"}, {"tie", tie}});
   }
   return {{"rule", "lexicographic"}, {"criteria", criteria}};
+}
+
+void check_figure_in_problem(const std::string& figure, bool has_tolerances, const std::string& where,
+                             const std::string& path) {
+  const auto ends = [&](const char* tail) {
+    const std::string t(tail);
+    return figure.size() > t.size() && figure.compare(figure.size() - t.size(), t.size(), t) == 0;
+  };
+  if (!has_tolerances && (ends("_tol_lo") || ends("_tol_hi")))
+    throw InputError(input_error_message(where, path, json(figure),
+                                         "a tolerance figure needs the problem's /tolerances block (docs/TOLERANCES.md); "
+                                         "without it the figure is undefined for every design"));
+}
+
+void check_tie_in_problem(const TieRule& tie, const std::string& figure, bool has_tolerances, const json& tie_json,
+                          const std::string& where, const std::string& path) {
+  const JsonObject t(tie_json, where, path);
+  if (tie.kind == Kind::tolerance && !has_tolerances)
+    t.fail("kind", "a \"tolerance\" tie needs the problem's /tolerances block (docs/TOLERANCES.md)");
+  if (tie.kind == Kind::error_estimate && !figure_has_error(figure))
+    t.fail("kind", "\"error_estimate\" needs a figure with an error estimate; " + figure + " has none (docs/FIGURES.md)");
+}
+
+void check_vendor_figures(const json& doc, const SearchSpec& s, const std::string& where) {
+  if (s.kind == SpaceKind::stock) return;
+  for (const char* key : {"objectives", "constraints"}) {
+    if (!doc.contains(key) || !doc.at(key).is_array()) continue;
+    const json& list = doc.at(key);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_object() || !list[i].contains("figure") || !list[i].at("figure").is_string()) continue;
+      const std::string f = list[i].at("figure").get<std::string>();
+      if (stock_list_only(f))
+        throw InputError(input_error_message(where, std::string("/") + key + "/" + std::to_string(i) + "/figure", json(f),
+                                             "a stock list's figure: it is undefined for every design of a space that is "
+                                             "not a stock list (/search/space/kind \"stock\", docs/CATALOGUES.md)"));
+    }
+  }
 }
 
 }  // namespace springopt
