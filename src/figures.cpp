@@ -107,17 +107,17 @@ const std::vector<FigureDef>& figure_table() {
        [](const Evaluation& e) { return static_cast<double>(e.design.material); }, zero},
       {"A_w_tol_lo", "m*rad", "least A_w over the manufacturing-tolerance box (worst case; needs /tolerances)",
        D::unordered, S::derived, [](const Evaluation& e) { return tol_A_w(e).lo; },
-       [](const Evaluation& e) { return tol_A_w(e).error; }},
+       [](const Evaluation& e) { return tol_A_w(e).error; }, nullptr, nullptr, Needs::tolerances},
       {"A_w_tol_hi", "m*rad", "greatest A_w over the manufacturing-tolerance box (needs /tolerances)", D::unordered,
-       S::derived, [](const Evaluation& e) { return tol_A_w(e).hi; }, [](const Evaluation& e) { return tol_A_w(e).error; }},
+       S::derived, [](const Evaluation& e) { return tol_A_w(e).hi; }, [](const Evaluation& e) { return tol_A_w(e).error; }, nullptr, nullptr, Needs::tolerances},
       {"A_xy_tol_lo", "m^2", "least A_xy over the tolerance box (needs /tolerances)", D::unordered, S::derived,
-       [](const Evaluation& e) { return tol_A_xy(e).lo; }, [](const Evaluation& e) { return tol_A_xy(e).error; }},
+       [](const Evaluation& e) { return tol_A_xy(e).lo; }, [](const Evaluation& e) { return tol_A_xy(e).error; }, nullptr, nullptr, Needs::tolerances},
       {"A_xy_tol_hi", "m^2", "greatest A_xy over the tolerance box (needs /tolerances)", D::unordered, S::derived,
-       [](const Evaluation& e) { return tol_A_xy(e).hi; }, [](const Evaluation& e) { return tol_A_xy(e).error; }},
+       [](const Evaluation& e) { return tol_A_xy(e).hi; }, [](const Evaluation& e) { return tol_A_xy(e).error; }, nullptr, nullptr, Needs::tolerances},
       {"min_fJ_tol_lo", "f_J", "least min_fJ over the tolerance box (needs /tolerances)", D::unordered, S::derived,
-       [](const Evaluation& e) { return tol_min_fJ(e).lo; }, nullptr},
+       [](const Evaluation& e) { return tol_min_fJ(e).lo; }, nullptr, nullptr, nullptr, Needs::tolerances},
       {"min_fJ_tol_hi", "f_J", "greatest min_fJ over the tolerance box (needs /tolerances)", D::unordered, S::derived,
-       [](const Evaluation& e) { return tol_min_fJ(e).hi; }, nullptr},
+       [](const Evaluation& e) { return tol_min_fJ(e).hi; }, nullptr, nullptr, nullptr, Needs::tolerances},
     };
     // The geometry a designer thinks in, and a stock list's vendor figures (vendor.cpp).
     const std::vector<FigureDef>& vendor = vendor_figures();

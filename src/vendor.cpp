@@ -125,9 +125,9 @@ const std::vector<FigureDef>& vendor_figures() {
       {"D", "m", "mean coil diameter 2R", kExact, kDerived, [](const Evaluation& e) { return 2.0 * e.design.R; }, exact},
       {"d", "m", "wire diameter 2r", kExact, kDerived, [](const Evaluation& e) { return 2.0 * e.design.r; }, exact},
       {"L0", "m", "free length (the spring's H0)", kExact, kDerived, [](const Evaluation& e) { return e.spring.H0; }, exact},
-      {"price", "currency", "the stock list's price of the part (NaN without one)", kExact, kDerived, datum<&VendorData::price>, exact},
-      {"stock", "1", "the stock list's units in stock (NaN without)", kExact, kDerived, datum<&VendorData::stock>, exact},
-      {"rate_published", "N/m", "the stock list's published rate (NaN without)", kExact, kDerived, datum<&VendorData::rate>, exact},
+      {"price", "currency", "the stock list's price of the part (NaN without one)", kExact, kDerived, datum<&VendorData::price>, exact, nullptr, nullptr, Needs::stock_list},
+      {"stock", "1", "the stock list's units in stock (NaN without)", kExact, kDerived, datum<&VendorData::stock>, exact, nullptr, nullptr, Needs::stock_list},
+      {"rate_published", "N/m", "the stock list's published rate (NaN without)", kExact, kDerived, datum<&VendorData::rate>, exact, nullptr, nullptr, Needs::stock_list},
       {"rate_model", "N/m", "axial rate G d^4 / (8 D^3 n) of the straight spring", kExact, kDerived,
        [](const Evaluation& e) { return e.spring.G > 0.0 ? model_axial_rate(e.design, e.spring.G) : kNaN; }, exact},
       {"rate_deviation", "1", "|rate_published / rate_model - 1| (NaN without a published rate)", kExact, kDerived,
@@ -136,13 +136,9 @@ const std::vector<FigureDef>& vendor_figures() {
            if (c.name == "published_rate") return c.value;
          return kNaN;
        },
-       nullptr},
+       nullptr, nullptr, nullptr, Needs::stock_list},
   };
   return rows;
-}
-
-bool stock_list_only(const std::string& figure) {
-  return figure == "price" || figure == "stock" || figure == "rate_published" || figure == "rate_deviation";
 }
 
 }  // namespace springopt

@@ -25,6 +25,15 @@ enum class Storage {
 /// The figure registry's row: everything the library knows of one figure. A figure has no
 /// sense of its own (each objective and criterion says max or min); a maker's check's
 /// relation is in its CheckDef (manufacturing.hpp).
+/// What a figure needs of the problem to be defined at all: without it the figure is NaN for
+/// every design, so a problem that uses it is refused (io/selection.hpp, check_figure_in_problem
+/// and check_vendor_figures).
+enum class Needs {
+  nothing,     ///< defined for every space and problem
+  tolerances,  ///< the problem's /tolerances block (the *_tol_* figures)
+  stock_list,  ///< a stock list's row (price, stock, rate_published, rate_deviation)
+};
+
 struct FigureDef {
   const char* name;
   const char* unit;        ///< SI unit; "1" for ratios and counts
@@ -41,6 +50,7 @@ struct FigureDef {
   /// A stored figure: puts `value` (and `error`, NaN when the row has none) read back from
   /// a row's "figures" and "figure_errors" into the evaluation. nullptr for a derived one.
   void (*restore)(Evaluation&, double value, double error) = nullptr;
+  Needs needs = Needs::nothing;  ///< what the problem must have for the figure to be defined
 
   /// The error estimate; 0 for a figure without one (exact comparison), which is how
   /// error-estimate ties treated such figures before the table.

@@ -55,8 +55,4 @@ struct FigureDef;
 /// design fails every constraint on it.
 const std::vector<FigureDef>& vendor_figures();
 
-/// True for the figures of vendor_figures() that only a stock list's row defines (price,
-/// stock, rate_published, rate_deviation): NaN for every design of any other space.
-bool stock_list_only(const std::string& figure);
-
 }  // namespace springopt

@@ -5,7 +5,6 @@
 #include "springopt/io/enums.hpp"
 #include "springopt/io/json_util.hpp"
 #include "springopt/types.hpp"
-#include "springopt/vendor.hpp"
 
 namespace springopt {
 namespace {
@@ -93,11 +92,8 @@ json to_json(const SelectionRule& rule) {
 
 void check_figure_in_problem(const std::string& figure, bool has_tolerances, const std::string& where,
                              const std::string& path) {
-  const auto ends = [&](const char* tail) {
-    const std::string t(tail);
-    return figure.size() > t.size() && figure.compare(figure.size() - t.size(), t.size(), t) == 0;
-  };
-  if (!has_tolerances && (ends("_tol_lo") || ends("_tol_hi")))
+  const FigureDef* def = find_figure(figure);
+  if (!has_tolerances && def && def->needs == Needs::tolerances)
     throw InputError(input_error_message(where, path, json(figure),
                                          "a tolerance figure needs the problem's /tolerances block (docs/TOLERANCES.md); "
                                          "without it the figure is undefined for every design"));
@@ -120,7 +116,7 @@ void check_vendor_figures(const json& doc, const SearchSpec& s, const std::strin
     for (std::size_t i = 0; i < list.size(); ++i) {
       if (!list[i].is_object() || !list[i].contains("figure") || !list[i].at("figure").is_string()) continue;
       const std::string f = list[i].at("figure").get<std::string>();
-      if (stock_list_only(f))
+      if (const FigureDef* def = find_figure(f); def && def->needs == Needs::stock_list)
         throw InputError(input_error_message(where, std::string("/") + key + "/" + std::to_string(i) + "/figure", json(f),
                                              "a stock list's figure: it is undefined for every design of a space that is "
                                              "not a stock list (/search/space/kind \"stock\", docs/CATALOGUES.md)"));
